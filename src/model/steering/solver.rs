@@ -6,6 +6,7 @@ use super::equations::{rhs_with, Derived};
 use super::{SteeringParams, DE, N, OM, PD, PM, PS, RD, SW, SWR, TH, V, Y};
 use crate::model::all_finite;
 use crate::model::fastmath::Math;
+use crate::model::lanes::F64x4;
 
 /// ROS2 parameter gamma = 1 + 1/sqrt(2) (L-stable choice).
 const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
@@ -14,7 +15,7 @@ const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
 /// the pressure rows/columns (1e6 Pa) and the angle rows (1e-2 rad) have
 /// comparable magnitudes for the pivoting. Being powers of two, the scaling
 /// introduces no rounding.
-const SCALE: [f64; N] = [
+pub(super) const SCALE: [f64; N] = [
     1.0,
     1.0,
     1.0,
@@ -114,64 +115,127 @@ const R: usize = N - K;
 /// The other positions, the unknowns of the reduced system.
 const REDUCED: [usize; R] = [OM, V, RD, PS, PM, PD, SWR];
 
-/// The iteration matrix with its three kinematic rows eliminated: (I - g J)
-/// z = b becomes a 7 x 7 system in the rates and pressures after
-/// substituting z_angle = b_angle - M[angle][rate] z_rate, an LU of 72
-/// instead of 243 multiply-adds. Equal to the full solve within rounding
-/// (tests below); used by the fast evaluation.
-pub(super) struct ReducedLu {
-    lu: [[f64; R]; R],
-    perm: [usize; R],
-    /// M[angle][rate] of each kinematic row.
+/// The iteration matrix with its kinematic rows eliminated: (I - g J) z = b
+/// becomes a 7 x 7 system in the rates and pressures after substituting
+/// z_angle = b_angle - M[angle][rate] z_rate, an LU of 72 instead of 243
+/// multiply-adds. The factorisation is then turned into the explicit map
+/// from b to the reduced unknowns (the 7 x 7 inverse times the elimination
+/// and the state scaling, a 7 x 11 matrix), because the substeps of one
+/// advance solve with the same matrix eight times and each solve is on the
+/// step's serial dependency chain: the triangular substitutions are 14
+/// dependent multiply-subtracts and 7 divisions deep, the map one multiply
+/// and four additions. Equal to the full solve within rounding (tests);
+/// used by the fast evaluation.
+pub(super) struct ReducedInverse {
+    /// Column j of the map from b to the reduced unknowns (in [`REDUCED`]
+    /// order), rows 0-3 in the first lanes, 4-6 and a zero in the second.
+    columns: [[F64x4; 2]; N],
+    /// M[angle][rate] of each kinematic row, times SCALE[angle]/SCALE[rate].
     kinematic: [f64; K],
-    /// M[i][angle] of every row i and kinematic angle.
-    coupling: [[f64; K]; N],
 }
 
+// `ReducedInverse::solve` sums the N columns in a fixed tree.
+const _: () = assert!(N == 11);
+
+/// Number of right-hand sides of [`reduced_inverse`]'s substitutions: the N
+/// columns of b, in three groups of four lanes.
+const GROUPS: usize = N.div_ceil(4);
+
 /// Factorises the scaled iteration matrix `m` (kinematic rows as the
-/// steering equations make them) through its reduced system.
+/// steering equations make them) through its reduced system and forms the
+/// map that solves (I - g J) z = b for the unscaled b: `scale` is the
+/// power-of-two scaling `m` was built with (S^-1 (I - g J) S).
 #[inline(always)]
-pub(super) fn reduced_factor(m: &[[f64; N]; N]) -> Option<ReducedLu> {
-    let kinematic = KINEMATIC.map(|(a, r)| m[a][r]);
-    let coupling = std::array::from_fn(|i| KINEMATIC.map(|(a, _)| m[i][a]));
+pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<ReducedInverse> {
+    let kinematic = KINEMATIC.map(|(a, r)| m[a][r] * scale[a] / scale[r]);
     let mut lu = [[0.0; R]; R];
     for (ri, &i) in REDUCED.iter().enumerate() {
         for (rj, &j) in REDUCED.iter().enumerate() {
             lu[ri][rj] = m[i][j];
         }
-        for (k, &(_, rate)) in KINEMATIC.iter().enumerate() {
+        for &(angle, rate) in &KINEMATIC {
             let rj = REDUCED.iter().position(|&r| r == rate).unwrap_or(0);
-            lu[ri][rj] -= m[i][KINEMATIC[k].0] * kinematic[k];
+            lu[ri][rj] -= m[i][angle] * m[angle][rate];
         }
     }
     let mut perm = [0usize; R];
-    lu_factor(&mut lu, &mut perm).then_some(ReducedLu {
-        lu,
-        perm,
-        kinematic,
-        coupling,
-    })
-}
-
-/// Solves (I - g J) z = b (scaled) with a [`ReducedLu`].
-#[inline(always)]
-pub(super) fn reduced_solve(r: &ReducedLu, b: &[f64; N]) -> [f64; N] {
-    let mut rb = [0.0; R];
+    if !lu_factor(&mut lu, &mut perm) {
+        return None;
+    }
+    // The right-hand sides of the reduced system for b = the unit vector
+    // e_j (j = 0..N), as the unscaled solve forms them: b_s = b / S, then
+    // rb_i = b_s,i - sum over angles M[i][angle] b_s,angle.
+    let mut e = [[F64x4::splat(0.0); GROUPS]; R];
     for (ri, &i) in REDUCED.iter().enumerate() {
-        rb[ri] = b[i];
-        for (k, &(angle, _)) in KINEMATIC.iter().enumerate() {
-            rb[ri] -= r.coupling[i][k] * b[angle];
+        for j in 0..N {
+            let unit = if j == i { 1.0 } else { 0.0 };
+            let eliminated = if KINEMATIC.iter().any(|&(a, _)| a == j) {
+                m[i][j]
+            } else {
+                0.0
+            };
+            e[ri][j / 4].0[j % 4] = (unit - eliminated) / scale[j];
         }
     }
-    let rz = lu_solve(&r.lu, &r.perm, &rb);
-    let mut z = [0.0; N];
+    // Forward and back substitution of the 3 x 4 right-hand sides at once.
+    let mut y = [[F64x4::splat(0.0); GROUPS]; R];
+    for i in 0..R {
+        let mut s = e[perm[i]];
+        for (j, yj) in y.iter().enumerate().take(i) {
+            let l = F64x4::splat(lu[i][j]);
+            for g in 0..GROUPS {
+                s[g] = s[g] - l * yj[g];
+            }
+        }
+        y[i] = s;
+    }
+    for i in (0..R).rev() {
+        let mut s = y[i];
+        for j in i + 1..R {
+            let u = F64x4::splat(lu[i][j]);
+            for g in 0..GROUPS {
+                s[g] = s[g] - u * y[j][g];
+            }
+        }
+        let d = F64x4::splat(lu[i][i]);
+        for g in 0..GROUPS {
+            y[i][g] = s[g] / d;
+        }
+    }
+    // Unscale the rows (z = S z_s) and store by columns.
+    let mut columns = [[F64x4::splat(0.0); 2]; N];
     for (ri, &i) in REDUCED.iter().enumerate() {
-        z[i] = rz[ri];
+        for (j, column) in columns.iter_mut().enumerate() {
+            column[ri / 4].0[ri % 4] = y[ri][j / 4].0[j % 4] * scale[i];
+        }
     }
-    for (k, &(angle, rate)) in KINEMATIC.iter().enumerate() {
-        z[angle] = b[angle] - r.kinematic[k] * z[rate];
+    Some(ReducedInverse { columns, kinematic })
+}
+
+impl ReducedInverse {
+    /// Solves (I - g J) z = b for the unscaled `b`.
+    #[inline(always)]
+    pub(super) fn solve(&self, b: &[f64; N]) -> [f64; N] {
+        let term = |j: usize| {
+            let bj = F64x4::splat(b[j]);
+            [self.columns[j][0] * bj, self.columns[j][1] * bj]
+        };
+        let add = |a: [F64x4; 2], c: [F64x4; 2]| [a[0] + c[0], a[1] + c[1]];
+        // A balanced sum: four additions deep instead of ten.
+        let t: [[F64x4; 2]; N] = std::array::from_fn(term);
+        let s0 = add(add(t[0], t[1]), add(t[2], t[3]));
+        let s1 = add(add(t[4], t[5]), add(t[6], t[7]));
+        let s2 = add(add(t[8], t[9]), t[10]);
+        let rz = add(add(s0, s1), s2);
+        let mut z = [0.0; N];
+        for (ri, &i) in REDUCED.iter().enumerate() {
+            z[i] = rz[ri / 4].0[ri % 4];
+        }
+        for (k, &(angle, rate)) in KINEMATIC.iter().enumerate() {
+            z[angle] = b[angle] - self.kinematic[k] * z[rate];
+        }
+        z
     }
-    z
 }
 
 /// Whether `m` has the kinematic rows [`reduced_factor`] eliminates.
@@ -218,14 +282,14 @@ pub(super) fn iteration_matrix(j: &[[f64; N]; N], g: f64) -> [[f64; N]; N] {
 #[allow(clippy::large_enum_variant)]
 enum Factors {
     Full([[f64; N]; N], [usize; N]),
-    Reduced(ReducedLu),
+    Reduced(ReducedInverse),
 }
 
 impl Factors {
     #[inline(always)]
     fn new<M: Math>(mut m: [[f64; N]; N]) -> Option<Self> {
         if !M::REFERENCE && has_kinematic_rows(&m) {
-            return reduced_factor(&m).map(Factors::Reduced);
+            return reduced_inverse(&m, &SCALE).map(Factors::Reduced);
         }
         let mut perm = [0usize; N];
         lu_factor(&mut m, &mut perm).then_some(Factors::Full(m, perm))
@@ -236,17 +300,7 @@ impl Factors {
     fn solve(&self, b: &[f64; N]) -> [f64; N] {
         match self {
             Factors::Full(lu, perm) => scaled_solve(lu, perm, b),
-            Factors::Reduced(r) => {
-                let mut bs = [0.0; N];
-                for i in 0..N {
-                    bs[i] = b[i] / SCALE[i];
-                }
-                let mut z = reduced_solve(r, &bs);
-                for i in 0..N {
-                    z[i] *= SCALE[i];
-                }
-                z
-            }
+            Factors::Reduced(r) => r.solve(b),
         }
     }
 }

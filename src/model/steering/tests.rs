@@ -397,7 +397,9 @@ fn linearised_model_is_stable_at_operating_points() {
 
 #[test]
 fn the_reduced_solve_equals_the_full_lu_within_rounding() {
-    use super::solver::{iteration_matrix, lu_factor, lu_solve, reduced_factor, reduced_solve};
+    use super::solver::{
+        iteration_matrix, lu_factor, lu_solve, reduced_inverse, scaled_solve, SCALE,
+    };
     let p = SteeringParams::default();
     let d = Derived::new(&p);
     let mut pts = vec![Steering::new(&p).x];
@@ -408,6 +410,17 @@ fn the_reduced_solve_equals_the_full_lu_within_rounding() {
         pts.push(st.x);
     }
     let gamma = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+    let close = |zf: &[f64; N], zr: &[f64; N], what: &str| {
+        let scale = zf.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for i in 0..N {
+            assert!(
+                (zf[i] - zr[i]).abs() <= 1e-12 * scale,
+                "{what}, row {i}: {} vs {}",
+                zf[i],
+                zr[i]
+            );
+        }
+    };
     for x in pts {
         let mut j = [[0.0; N]; N];
         rhs::<true>(&p, &d, &x, x[TH] + 1e-3, -100.0, &mut j);
@@ -416,20 +429,17 @@ fn the_reduced_solve_equals_the_full_lu_within_rounding() {
             let mut full = m;
             let mut perm = [0usize; N];
             assert!(lu_factor(&mut full, &mut perm));
-            let reduced = reduced_factor(&m).expect("regular");
+            // On the scaled system itself, and on the unscaled one through
+            // the scaling the solver uses.
+            let reduced = reduced_inverse(&m, &[1.0; N]).expect("regular");
+            let unscaled = reduced_inverse(&m, &SCALE).expect("regular");
             for seed in 0..5 {
                 let b: [f64; N] = std::array::from_fn(|i| ((i * 7 + seed * 3) % 11) as f64 - 5.0);
                 let zf = lu_solve(&full, &perm, &b);
-                let zr = reduced_solve(&reduced, &b);
-                let scale = zf.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-                for i in 0..N {
-                    assert!(
-                        (zf[i] - zr[i]).abs() <= 1e-12 * scale,
-                        "h {h}, row {i}: {} vs {}",
-                        zf[i],
-                        zr[i]
-                    );
-                }
+                close(&zf, &reduced.solve(&b), &format!("h {h}, scaled"));
+                let bu: [f64; N] = std::array::from_fn(|i| b[i] * SCALE[i]);
+                let zu = scaled_solve(&full, &perm, &bu);
+                close(&zu, &unscaled.solve(&bu), &format!("h {h}, unscaled"));
             }
         }
     }
