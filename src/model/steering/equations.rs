@@ -34,40 +34,67 @@ pub(super) fn universal_joint_inverse(c: f64, theta_k: f64) -> f64 {
 /// Regularised signed square root g(x) of the orifice law (Q = C_d A sqrt(2/rho) g):
 /// sign(x) sqrt(|x|) for |x| >= p_t, and the C1 odd cubic
 /// (x / sqrt(p_t)) (5/4 - x^2 / (4 p_t^2)) inside (laminar region, finite slope
-/// 1.25/sqrt(p_t) at x = 0). Returns (g, dg/dx).
+/// 1.25/sqrt(p_t) at x = 0). Returns (g, dg/dx). `o` holds p_t and the
+/// reciprocals of sqrt(p_t) and p_t^2, computed once.
 #[inline(always)]
-pub(super) fn signed_sqrt(x: f64, p_t: f64) -> (f64, f64) {
+pub(super) fn signed_sqrt(x: f64, o: &Orifice) -> (f64, f64) {
     let a = x.abs();
-    if a >= p_t {
+    if a >= o.transition_pa {
         let r = a.sqrt();
         (x.signum() * r, 0.5 / r)
     } else {
-        let rt = p_t.sqrt();
-        let q = x * x / (p_t * p_t);
-        ((x / rt) * (1.25 - 0.25 * q), (1.25 - 0.75 * q) / rt)
+        let q = x * x * o.inv_transition_sq;
+        (
+            (x * o.inv_sqrt_transition) * (1.25 - 0.25 * q),
+            (1.25 - 0.75 * q) * o.inv_sqrt_transition,
+        )
     }
 }
 
-/// C1 ramp: 0 for x <= 0, x^2/(2b) on (0, b), x - b/2 beyond. Returns (value, slope).
+/// The laminar-turbulent transition of [`signed_sqrt`]: p_t, Pa, and the
+/// reciprocals 1/sqrt(p_t), Pa^-1/2, and 1/p_t^2, Pa^-2.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Orifice {
+    pub(super) transition_pa: f64,
+    pub(super) inv_sqrt_transition: f64,
+    pub(super) inv_transition_sq: f64,
+}
+
+impl Orifice {
+    pub(super) fn new(p_t: f64) -> Self {
+        Self {
+            transition_pa: p_t,
+            inv_sqrt_transition: 1.0 / p_t.sqrt(),
+            inv_transition_sq: 1.0 / (p_t * p_t),
+        }
+    }
+}
+
+/// C1 ramp: 0 for x <= 0, x^2/(2b) on (0, b), x - b/2 beyond, with
+/// `inv_b` = 1/b. Returns (value, slope).
 #[inline(always)]
-pub(super) fn ramp(x: f64, b: f64) -> (f64, f64) {
+pub(super) fn ramp(x: f64, b: f64, inv_b: f64) -> (f64, f64) {
     if x <= 0.0 {
         (0.0, 0.0)
     } else if x < b {
-        (0.5 * x * x / b, x / b)
+        (0.5 * x * x * inv_b, x * inv_b)
     } else {
         (x - 0.5 * b, 1.0)
     }
 }
 
-/// tanh(x / eps) and its derivative with respect to x.
+/// tanh(x / eps) and its derivative with respect to x, with `inv_eps` =
+/// 1/eps.
 #[inline(always)]
-pub(super) fn smooth_sign<M: Math>(x: f64, eps: f64) -> (f64, f64) {
-    let t = M::tanh(x / eps);
-    (t, (1.0 - t * t) / eps)
+pub(super) fn smooth_sign<M: Math>(x: f64, inv_eps: f64) -> (f64, f64) {
+    let t = M::tanh(x * inv_eps);
+    (t, (1.0 - t * t) * inv_eps)
 }
 
-/// Parameters derived once per `advance`.
+/// Parameters derived once per `advance`: besides the combinations the
+/// equations use, the reciprocals of the constants they divide by, so that
+/// the right-hand side, on the step's serial dependency chain, multiplies
+/// (a division costs three to four multiplications' latency).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Derived {
     pub(super) cos_phi: f64,
@@ -80,6 +107,31 @@ pub(super) struct Derived {
     pub(super) d_stop: f64,
     pub(super) eta_mean: f64,
     pub(super) eta_diff: f64,
+    /// 1/N_M, rad/m.
+    pub(super) inv_nm: f64,
+    /// 1/I_sc, 1/I_sw, 1/(kg m^2); 1/M_L, 1/kg; 1/I_fw, 1/(kg m^2).
+    pub(super) inv_column_inertia: f64,
+    pub(super) inv_steering_wheel_inertia: f64,
+    pub(super) inv_linkage_mass: f64,
+    pub(super) inv_road_wheel_inertia: f64,
+    /// 1/valve closing twist, 1/rad.
+    pub(super) inv_valve_closing_twist: f64,
+    /// beta / V_s, Pa/m^3.
+    pub(super) supply_stiffness: f64,
+    /// Reciprocal tanh scales of the smooth signs: column friction, s/rad;
+    /// efficiency switch, 1/W; linkage friction, s/m; road-wheel friction,
+    /// s/rad.
+    pub(super) inv_column_friction_rate: f64,
+    pub(super) inv_efficiency_power_scale: f64,
+    pub(super) inv_linkage_friction_speed: f64,
+    pub(super) inv_road_wheel_friction_rate: f64,
+    /// Reciprocal onset widths of the ramps: gear stop, 1/m; wheel stop,
+    /// 1/rad; relief and check valves, 1/Pa.
+    pub(super) inv_gear_stop_band: f64,
+    pub(super) inv_wheel_stop_band: f64,
+    pub(super) inv_relief_band: f64,
+    pub(super) inv_check_valve_band: f64,
+    pub(super) orifice: Orifice,
 }
 
 impl Derived {
@@ -96,6 +148,22 @@ impl Derived {
             d_stop: p.lock_angle_rad + p.wheel_stop_margin_rad,
             eta_mean: 0.5 * (p.forward_efficiency + inv_b),
             eta_diff: 0.5 * (p.forward_efficiency - inv_b),
+            inv_nm: 1.0 / p.steering_arm_m,
+            inv_column_inertia: 1.0 / p.column_inertia_kg_m2,
+            inv_steering_wheel_inertia: 1.0 / p.steering_wheel_inertia_kg_m2,
+            inv_linkage_mass: 1.0 / p.linkage_mass_kg,
+            inv_road_wheel_inertia: 1.0 / p.road_wheel_inertia_kg_m2,
+            inv_valve_closing_twist: 1.0 / p.valve_closing_twist_rad,
+            supply_stiffness: p.bulk_modulus_pa / p.supply_volume_m3,
+            inv_column_friction_rate: 1.0 / p.column_friction_rate_rad_s,
+            inv_efficiency_power_scale: 1.0 / p.efficiency_power_scale_w,
+            inv_linkage_friction_speed: 1.0 / p.linkage_friction_speed_m_s,
+            inv_road_wheel_friction_rate: 1.0 / p.road_wheel_friction_rate_rad_s,
+            inv_gear_stop_band: 1.0 / p.gear_stop_band_m,
+            inv_wheel_stop_band: 1.0 / p.wheel_stop_band_rad,
+            inv_relief_band: 1.0 / p.relief_band_pa,
+            inv_check_valve_band: 1.0 / p.check_valve_band_pa,
+            orifice: Orifice::new(p.orifice_transition_pa),
         }
     }
 }
@@ -163,82 +231,88 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let tau = ktr * twist + ctr * (r * om - d.n * v);
 
     // ---- column, eq. 24 ----
-    let ic = p.column_inertia_kg_m2;
+    let inv_ic = d.inv_column_inertia;
     let om_k = r * om;
-    let (thc, dthc) = smooth_sign::<M>(om_k, p.column_friction_rate_rad_s);
+    let (thc, dthc) = smooth_sign::<M>(om_k, d.inv_column_friction_rate);
     let fc = p.column_friction_nm;
     f[TH] = om;
     f[OM] = (-p.column_damping_nms_rad * om
         - p.column_stiffness_nm_rad * (theta - theta_sw)
         - r * tau
         - r * fc * thc)
-        / ic;
+        * inv_ic;
 
     // ---- steering wheel (hands-off): I_sw theta_sw'' = T_hand - B_sw
     // theta_sw' - K_sc (theta_sw - theta_sc); held otherwise ----
-    let isw = p.steering_wheel_inertia_kg_m2;
+    let inv_isw = d.inv_steering_wheel_inertia;
     if hands_off {
         f[SW] = x[SWR];
         f[SWR] = (driver_input
             - p.steering_wheel_damping_nms_rad * x[SWR]
             - p.column_stiffness_nm_rad * (x[SW] - theta))
-            / isw;
+            * inv_isw;
     }
 
     // ---- gear, eqs. 31-32, efficiency by power-flow direction ----
     let fg_ideal = d.n * tau;
     let power = fg_ideal * v;
-    let (the, dthe) = smooth_sign::<M>(power, p.efficiency_power_scale_w);
+    let (the, dthe) = smooth_sign::<M>(power, d.inv_efficiency_power_scale);
     let eta = d.eta_mean + d.eta_diff * the;
     let fg = fg_ideal * eta;
 
     // ---- linkage, eq. 33 ----
-    let ml = p.linkage_mass_kg;
+    let inv_ml = d.inv_linkage_mass;
     let ksl = p.wheel_pair_stiffness_nm_rad();
-    let (thl, dthl) = smooth_sign::<M>(v, p.linkage_friction_speed_m_s);
-    let spring = ksl * (y / d.nm - de); // T_KL, eq. 35
-    let (sp, dsp) = ramp(y - d.y_max, p.gear_stop_band_m);
-    let (sn, dsn) = ramp(-y - d.y_max, p.gear_stop_band_m);
+    let (thl, dthl) = smooth_sign::<M>(v, d.inv_linkage_friction_speed);
+    let spring = ksl * (y * d.inv_nm - de); // T_KL, eq. 35
+    let gsb = (p.gear_stop_band_m, d.inv_gear_stop_band);
+    let (sp, dsp) = ramp(y - d.y_max, gsb.0, gsb.1);
+    let (sn, dsn) = ramp(-y - d.y_max, gsb.0, gsb.1);
     let kgs = p.gear_stop_stiffness_n_m;
     let f_stop = -kgs * (sp - sn);
     f[Y] = v;
     f[V] = (fg + d.kappa_ap * pd
         - p.linkage_damping_ns_m * v
         - p.linkage_friction_n * thl
-        - spring / d.nm
+        - spring * d.inv_nm
         + f_stop)
-        / ml;
+        * inv_ml;
 
     // ---- road wheels, eqs. 34-35 ----
-    let ifw = p.road_wheel_inertia_kg_m2;
-    let (thw, dthw) = smooth_sign::<M>(rd, p.road_wheel_friction_rate_rad_s);
-    let (wp, dwp) = ramp(de - d.d_stop, p.wheel_stop_band_rad);
-    let (wn, dwn) = ramp(-de - d.d_stop, p.wheel_stop_band_rad);
+    let inv_ifw = d.inv_road_wheel_inertia;
+    let (thw, dthw) = smooth_sign::<M>(rd, d.inv_road_wheel_friction_rate);
+    let wsb = (p.wheel_stop_band_rad, d.inv_wheel_stop_band);
+    let (wp, dwp) = ramp(de - d.d_stop, wsb.0, wsb.1);
+    let (wn, dwn) = ramp(-de - d.d_stop, wsb.0, wsb.1);
     let kws = p.wheel_stop_stiffness_nm_rad;
     let t_stop = -kws * (wp - wn);
     f[DE] = rd;
     f[RD] = (spring + t_align - p.road_wheel_damping_nms_rad * rd - p.road_wheel_friction_nm * thw
         + t_stop)
-        / ifw;
+        * inv_ifw;
 
     // ---- valve and hydraulics, eqs. 26-29 ----
-    let s = twist / p.valve_closing_twist_rad;
+    let s = twist * d.inv_valve_closing_twist;
     let sc = s.clamp(-d.s_max, d.s_max);
     let a0 = p.valve_nominal_area_m2;
     let a1 = a0 * (1.0 - sc); // supply -> right, left -> return
     let a2 = a0 * (1.0 + sc); // supply -> left, right -> return
     let pl = pm + 0.5 * pd;
     let pr = pm - 0.5 * pd;
-    let pt = p.orifice_transition_pa;
-    let (ga, dga) = signed_sqrt(ps - pr, pt);
-    let (gb, dgb) = signed_sqrt(ps - pl, pt);
-    let (gc, dgc) = signed_sqrt(pl - po, pt);
-    let (gd, dgd) = signed_sqrt(pr - po, pt);
+    let o = &d.orifice;
+    let (ga, dga) = signed_sqrt(ps - pr, o);
+    let (gb, dgb) = signed_sqrt(ps - pl, o);
+    let (gc, dgc) = signed_sqrt(pl - po, o);
+    let (gd, dgd) = signed_sqrt(pr - po, o);
     let qa = d.cq * a1 * ga;
     let qb = d.cq * a2 * gb;
     let qc = d.cq * a1 * gc;
     let qd = d.cq * a2 * gd;
-    let (rv, drv) = ramp(ps - po - p.relief_pressure_pa, p.relief_band_pa);
+    let (rv, drv) = ramp(
+        ps - po - p.relief_pressure_pa,
+        p.relief_band_pa,
+        d.inv_relief_band,
+    );
     let q_relief = p.relief_gain_m3_s_pa * rv;
     let beta = p.bulk_modulus_pa;
     let half = 0.5 * p.cylinder_length_m;
@@ -250,12 +324,13 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let piston_flow = d.kappa_ap * v;
     let kcv = p.check_valve_gain_m3_s_pa;
     let p_open = po - p.check_valve_cracking_pa;
-    let (cvs, dcvs) = ramp(p_open - ps, p.check_valve_band_pa);
-    let (cvl, dcvl) = ramp(p_open - pl, p.check_valve_band_pa);
-    let (cvr, dcvr) = ramp(p_open - pr, p.check_valve_band_pa);
+    let cvb = (p.check_valve_band_pa, d.inv_check_valve_band);
+    let (cvs, dcvs) = ramp(p_open - ps, cvb.0, cvb.1);
+    let (cvl, dcvl) = ramp(p_open - pl, cvb.0, cvb.1);
+    let (cvr, dcvr) = ramp(p_open - pr, cvb.0, cvb.1);
     let nl = qb - qc - piston_flow + kcv * cvl;
     let nr = qa - qd + piston_flow + kcv * cvr;
-    let cs = beta / p.supply_volume_m3;
+    let cs = d.supply_stiffness;
     let cl = beta / vl;
     let cr = beta / vr;
     let dpl = cl * nl;
@@ -279,39 +354,39 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
             - r * dtau_dth
             - dr * fc * thc
             - r * fc * dthc * dr * om)
-            / ic;
-        jac[OM][OM] = (-p.column_damping_nms_rad - r * dtau_dom - r * fc * dthc * r) / ic;
-        jac[OM][Y] = -r * dtau_dy / ic;
-        jac[OM][V] = -r * dtau_dv / ic;
+            * inv_ic;
+        jac[OM][OM] = (-p.column_damping_nms_rad - r * dtau_dom - r * fc * dthc * r) * inv_ic;
+        jac[OM][Y] = -r * dtau_dy * inv_ic;
+        jac[OM][V] = -r * dtau_dv * inv_ic;
         if hands_off {
-            jac[OM][SW] = p.column_stiffness_nm_rad / ic;
+            jac[OM][SW] = p.column_stiffness_nm_rad * inv_ic;
             jac[SW][SWR] = 1.0;
-            jac[SWR][SW] = -p.column_stiffness_nm_rad / isw;
-            jac[SWR][TH] = p.column_stiffness_nm_rad / isw;
-            jac[SWR][SWR] = -p.steering_wheel_damping_nms_rad / isw;
+            jac[SWR][SW] = -p.column_stiffness_nm_rad * inv_isw;
+            jac[SWR][TH] = p.column_stiffness_nm_rad * inv_isw;
+            jac[SWR][SWR] = -p.steering_wheel_damping_nms_rad * inv_isw;
         }
         // linkage
         let dfg_dtau = d.n * (eta + fg_ideal * d.eta_diff * dthe * v);
         let dfg_dv = fg_ideal * d.eta_diff * dthe * fg_ideal;
         jac[Y][V] = 1.0;
-        jac[V][TH] = dfg_dtau * dtau_dth / ml;
-        jac[V][OM] = dfg_dtau * dtau_dom / ml;
-        jac[V][Y] = (dfg_dtau * dtau_dy - ksl / (d.nm * d.nm) - kgs * (dsp + dsn)) / ml;
+        jac[V][TH] = dfg_dtau * dtau_dth * inv_ml;
+        jac[V][OM] = dfg_dtau * dtau_dom * inv_ml;
+        jac[V][Y] = (dfg_dtau * dtau_dy - ksl * (d.inv_nm * d.inv_nm) - kgs * (dsp + dsn)) * inv_ml;
         jac[V][V] =
             (dfg_dtau * dtau_dv + dfg_dv - p.linkage_damping_ns_m - p.linkage_friction_n * dthl)
-                / ml;
-        jac[V][DE] = ksl / d.nm / ml;
-        jac[V][PD] = d.kappa_ap / ml;
+                * inv_ml;
+        jac[V][DE] = ksl * d.inv_nm * inv_ml;
+        jac[V][PD] = d.kappa_ap * inv_ml;
         // road wheels
         jac[DE][RD] = 1.0;
-        jac[RD][Y] = ksl / d.nm / ifw;
-        jac[RD][DE] = (-ksl - kws * (dwp + dwn)) / ifw;
-        jac[RD][RD] = (-p.road_wheel_damping_nms_rad - p.road_wheel_friction_nm * dthw) / ifw;
+        jac[RD][Y] = ksl * d.inv_nm * inv_ifw;
+        jac[RD][DE] = (-ksl - kws * (dwp + dwn)) * inv_ifw;
+        jac[RD][RD] = (-p.road_wheel_damping_nms_rad - p.road_wheel_friction_nm * dthw) * inv_ifw;
         // valve opening: d sc / d theta and d sc / d y
         let (dsc_dth, dsc_dy) = if s.abs() < d.s_max {
             (
-                r / p.valve_closing_twist_rad,
-                -d.n / p.valve_closing_twist_rad,
+                r * d.inv_valve_closing_twist,
+                -d.n * d.inv_valve_closing_twist,
             )
         } else {
             (0.0, 0.0)
