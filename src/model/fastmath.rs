@@ -532,3 +532,312 @@ mod tests {
         assert!(exp(f64::NAN).is_nan());
     }
 }
+
+// ---- Kernels for serial dependency chains ----
+//
+// The kernels below are those above with their polynomials evaluated by
+// Estrin's scheme (pairs c_k + c_(k+1) x, combined with x^2, then x^4,
+// x^8): the same polynomials and reductions, differently rounded, with a
+// dependency chain of about log2(N) multiply-add pairs instead of N - 1.
+// They serve code whose time is set by the latency of one long chain
+// rather than by its instruction count (the steering's right-hand side,
+// nine times per 1 ms step on the step's serial path); the error bounds
+// are those of the Horner versions, tested below.
+
+/// The polynomial c[0] + c[1] x + ... + c[N-1] x^(N-1) by Estrin's scheme.
+#[inline(always)]
+fn estrin<const N: usize>(c: &[f64; N], x: f64) -> f64 {
+    let mut a = *c;
+    let mut n = N;
+    let mut p = x;
+    while n > 1 {
+        let half = n.div_ceil(2);
+        for i in 0..half {
+            a[i] = if 2 * i + 1 < n {
+                a[2 * i] + a[2 * i + 1] * p
+            } else {
+                a[2 * i]
+            };
+        }
+        n = half;
+        p = p * p;
+    }
+    a[0]
+}
+
+/// [`estrin`] of four lanes, lane by lane the same bits.
+#[inline(always)]
+fn estrin4<const N: usize>(c: &[f64; N], x: F64x4) -> F64x4 {
+    let mut a = c.map(F64x4::splat);
+    let mut n = N;
+    let mut p = x;
+    while n > 1 {
+        let half = n.div_ceil(2);
+        for i in 0..half {
+            a[i] = if 2 * i + 1 < n {
+                a[2 * i] + a[2 * i + 1] * p
+            } else {
+                a[2 * i]
+            };
+        }
+        n = half;
+        p = p * p;
+    }
+    a[0]
+}
+
+/// [`atan`] with Estrin's scheme, |error| below 2 ulp; for |x| <=
+/// tan(pi/8) without the reduction's division (its divisor is 1 there).
+#[inline(always)]
+pub fn atan_estrin(x: f64) -> f64 {
+    let ax = x.abs();
+    if ax <= TAN_PI_8 {
+        let z = ax * ax;
+        return (ax + ax * z * estrin(&ATAN_P, z)).copysign(x);
+    }
+    let big = ax > TAN_3PI_8;
+    let (num, den, off_hi, off_lo) = if big {
+        (-1.0, ax, PI_2_HI, PI_2_LO)
+    } else {
+        (ax - 1.0, ax + 1.0, PI_4_HI, PI_4_LO)
+    };
+    let t = num / den;
+    let z = t * t;
+    let r = off_hi + (t + (t * z * estrin(&ATAN_P, z) + off_lo));
+    r.copysign(x)
+}
+
+/// atan2(y, x) as [`Fast::atan2`] with [`atan_estrin`]: atan(y / x) in
+/// the right half-plane, libm's atan2 elsewhere.
+#[inline(always)]
+pub fn atan2_estrin(y: f64, x: f64) -> f64 {
+    if x > 0.0 {
+        atan_estrin(y / x)
+    } else {
+        y.atan2(x)
+    }
+}
+
+/// [`sin_cos`] with Estrin's scheme, each within 2 ulp for |x| < 1e5
+/// (libm beyond).
+#[inline(always)]
+pub fn sin_cos_estrin(x: f64) -> (f64, f64) {
+    if x.is_nan() || x.abs() >= TRIG_FAST_LIMIT {
+        return x.sin_cos();
+    }
+    let (q, r) = quadrant(x);
+    let z = r * r;
+    let s = r + r * z * estrin(&SIN_S, z);
+    let c = 1.0 - 0.5 * z + z * z * estrin(&COS_K, z);
+    let (sin_abs, cos_abs) = if q & 1 == 0 { (s, c) } else { (c, s) };
+    let sin = if q & 2 == 0 { sin_abs } else { -sin_abs };
+    let cos = if (q + 1) & 2 == 0 { cos_abs } else { -cos_abs };
+    (sin, cos)
+}
+
+/// exp(x) - 1 for 0 <= x < 45 with Estrin's scheme. Without
+/// `expm1_small_positive`'s branch at k = 0, which gives the same bits
+/// (the scale is then exactly 1), so that the four-lane version matches.
+#[inline(always)]
+fn expm1_small_positive_estrin(x: f64) -> f64 {
+    let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
+    let k = shifted - ROUNDER;
+    let r = (x - k * LN2_HI) - k * LN2_LO;
+    let expm1_r = r + r * r * estrin(&EXP_X, r);
+    let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits());
+    let scale = f64::from_bits(k_int.wrapping_add(1023) << 52);
+    scale * expm1_r + (scale - 1.0)
+}
+
+/// [`tanh`] with Estrin's scheme: within 3 ulp of libm; +-1 exactly from
+/// |x| = 22 on.
+#[inline(always)]
+pub fn tanh_estrin(x: f64) -> f64 {
+    let ax = x.abs();
+    if ax.is_nan() {
+        return x;
+    }
+    if ax >= 22.0 {
+        return 1.0f64.copysign(x);
+    }
+    let e = expm1_small_positive_estrin(2.0 * ax);
+    (e / (e + 2.0)).copysign(x)
+}
+
+/// [`tanh_estrin`] of four lanes, lane by lane the same bits: one chain for
+/// four smooth signs.
+#[inline(always)]
+pub fn tanh4_estrin(x: F64x4) -> F64x4 {
+    let ax = x.abs();
+    let limit = F64x4::splat(22.0);
+    let saturated = ax.ge(limit);
+    let one = F64x4::splat(1.0).copysign(x);
+    if saturated.all() {
+        return one;
+    }
+    // NaN lanes are neither inside nor saturated: they return x.
+    let inside = ax.lt(limit);
+    let a = F64x4::splat(2.0) * inside.select(ax, F64x4::splat(0.0));
+    let rounder = F64x4::splat(ROUNDER);
+    let shifted = a * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
+    let k = shifted - rounder;
+    let r = (a - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
+    let expm1_r = r + r * r * estrin4(&EXP_X, r);
+    let k_int = shifted
+        .to_bits()
+        .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
+    let scale = F64x4::from_bits(k_int.wrapping_add(U64x4::splat(1023)).shift_left(52));
+    let e = scale * expm1_r + (scale - F64x4::splat(1.0));
+    let t = (e / (e + F64x4::splat(2.0))).copysign(x);
+    inside.select(t, saturated.select(one, x))
+}
+
+#[cfg(test)]
+mod chain_kernel_tests {
+    use super::*;
+
+    fn ulps(a: f64, b: f64) -> f64 {
+        if a == b {
+            return 0.0;
+        }
+        let ulp = (b.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
+        (a - b).abs() / ulp
+    }
+
+    /// Largest error in ulp of `f` against `reference` over a geometric
+    /// sweep of [lo, hi] (both signs) and a uniform one of [0, hi].
+    fn worst(f: fn(f64) -> f64, reference: fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
+        let ratio = (hi / lo).powf(1.0 / n as f64);
+        let mut x = lo;
+        let mut w: f64 = 0.0;
+        for i in 0..n {
+            for v in [x, -x, hi * i as f64 / n as f64] {
+                w = w.max(ulps(f(v), reference(v)));
+            }
+            x *= ratio;
+        }
+        w
+    }
+
+    #[test]
+    fn estrin_is_the_polynomial() {
+        // Small integers: every operation exact, so both schemes give the
+        // exact value.
+        let c = [1.0, -2.0, 3.0, 0.5, -1.0, 2.0, 4.0];
+        for x in [-2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 3.0] {
+            assert_eq!(estrin(&c, x), horner(&c, x), "x = {x}");
+        }
+        assert_eq!(estrin(&[7.0], 3.0), 7.0);
+        assert_eq!(estrin(&[1.0, 1.0], 3.0), 4.0);
+    }
+
+    #[test]
+    fn atan_estrin_is_within_two_ulp_everywhere() {
+        assert!(worst(atan_estrin, f64::atan, 1e-300, 1e300, 2_000_000) <= 2.0);
+        assert!(worst(atan_estrin, f64::atan, 1e-3, 10.0, 2_000_000) <= 2.0);
+        assert_eq!(atan_estrin(0.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(atan_estrin(-0.0).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(atan_estrin(f64::INFINITY), std::f64::consts::FRAC_PI_2);
+        assert_eq!(atan_estrin(f64::NEG_INFINITY), -std::f64::consts::FRAC_PI_2);
+        assert!(atan_estrin(f64::NAN).is_nan());
+        let mut w: f64 = 0.0;
+        for i in 0..2000 {
+            let a = std::f64::consts::PI * (i as f64 / 1000.0 - 1.0);
+            for r in [1e-3, 1.0, 7.0] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                w = w.max(ulps(atan2_estrin(y, x), y.atan2(x)));
+            }
+        }
+        assert!(w <= 3.0, "atan2 error {w} ulp");
+    }
+
+    #[test]
+    fn sin_cos_estrin_is_within_two_ulp_of_libm() {
+        let mut w: f64 = 0.0;
+        let n = 2_000_000;
+        for i in 0..=n {
+            let x = -50.0 + 100.0 * i as f64 / n as f64;
+            let (s, c) = sin_cos_estrin(x);
+            let (rs, rc) = x.sin_cos();
+            // Near the zeros the ulp of the result shrinks: measured
+            // against max(|value|, 2^-30), as for `sin_cos`.
+            let scale = |v: f64| v.abs().max(1.0 / (1u64 << 30) as f64) * f64::EPSILON;
+            w = w
+                .max((s - rs).abs() / scale(rs))
+                .max((c - rc).abs() / scale(rc));
+        }
+        assert!(w <= 2.0, "sin/cos error {w} ulp");
+        let sin_of = |x: f64| sin_cos_estrin(x).0;
+        assert!(worst(sin_of, f64::sin, 1e-300, 0.7, 1_000_000) <= 2.0);
+        assert_eq!(sin_cos_estrin(1e6), 1e6f64.sin_cos());
+        assert!(sin_cos_estrin(f64::NAN).0.is_nan());
+        assert!(sin_cos_estrin(f64::INFINITY).1.is_nan());
+    }
+
+    #[test]
+    fn tanh_estrin_is_within_three_ulp_and_saturates_exactly() {
+        let mut w: f64 = 0.0;
+        let n = 2_000_000;
+        for i in 0..=n {
+            let x = -25.0 + 50.0 * i as f64 / n as f64;
+            w = w.max(ulps(tanh_estrin(x), x.tanh()));
+        }
+        assert!(w <= 3.0, "tanh error {w} ulp");
+        assert!(worst(tanh_estrin, f64::tanh, 1e-300, 30.0, 1_000_000) <= 3.0);
+        assert_eq!(tanh_estrin(0.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(tanh_estrin(-0.0).to_bits(), (-0.0f64).to_bits());
+        assert_eq!(tanh_estrin(22.0), 1.0);
+        assert_eq!(tanh_estrin(-22.0), -1.0);
+        assert_eq!(tanh_estrin(f64::INFINITY), 1.0);
+        assert!(tanh_estrin(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn tanh4_estrin_gives_the_scalar_bits() {
+        let xs = [
+            f64::NAN,
+            -f64::INFINITY,
+            -1e300,
+            -22.0,
+            -21.999999999999996,
+            -3.7,
+            -0.5,
+            -1e-9,
+            -5e-324,
+            -0.0,
+            0.0,
+            5e-324,
+            2.2250738585072014e-308,
+            1e-300,
+            1e-9,
+            0.3,
+            0.34657359027997264,
+            1.0,
+            2.9,
+            19.5,
+            21.999999999999996,
+            22.0,
+            40.0,
+            f64::INFINITY,
+            -f64::NAN,
+        ];
+        let check = |v: F64x4| {
+            let t = tanh4_estrin(v);
+            for i in 0..4 {
+                let s = tanh_estrin(v.0[i]);
+                assert_eq!(t.0[i].to_bits(), s.to_bits(), "tanh({})", v.0[i]);
+            }
+        };
+        for w in xs.windows(4) {
+            check(F64x4([w[0], w[1], w[2], w[3]]));
+        }
+        // All four saturated (the early return) and mixed with NaN.
+        check(F64x4([22.0, -30.0, f64::INFINITY, -1e300]));
+        check(F64x4([22.0, f64::NAN, 30.0, -22.0]));
+        let mut x = -25.0;
+        while x < 25.0 {
+            check(F64x4([x, x + 1e-3, -x * 0.37, x * 3.1e-5]));
+            x += 0.0137;
+        }
+    }
+}

@@ -2,7 +2,8 @@
 //! 9-state ODE and its analytic Jacobian, and the smooth functions they use.
 
 use super::{SteeringParams, DE, N, OM, PD, PM, PS, RD, SW, SWR, TH, V, Y};
-use crate::model::fastmath::{Libm, Math};
+use crate::model::fastmath::{self, Libm, Math};
+use crate::model::lanes::F64x4;
 
 /// Universal joint, eq. 25 in a form continuous over any number of turns:
 /// theta_k = theta + atan2(sin cos (1 - c), c cos^2 + sin^2), c = cos(phi),
@@ -13,12 +14,45 @@ pub(super) fn universal_joint(c: f64, theta: f64) -> (f64, f64, f64) {
     universal_joint_with::<Libm>(c, theta)
 }
 
+// The functions of the right-hand side's serial chain: `M`'s for the
+// reference, for the fast path the kernels whose polynomials are evaluated
+// by Estrin's scheme (the right-hand side is the step's serial dependency
+// chain nine times per advance: its time is their latency).
+
+#[inline(always)]
+fn chain_sin_cos<M: Math>(x: f64) -> (f64, f64) {
+    if M::REFERENCE {
+        M::sin_cos(x)
+    } else {
+        fastmath::sin_cos_estrin(x)
+    }
+}
+
+#[inline(always)]
+fn chain_atan2<M: Math>(y: f64, x: f64) -> f64 {
+    if M::REFERENCE {
+        M::atan2(y, x)
+    } else {
+        fastmath::atan2_estrin(y, x)
+    }
+}
+
+/// tanh of four arguments (one F64x4 evaluation on the fast path).
+#[inline(always)]
+fn chain_tanh4<M: Math>(x: [f64; 4]) -> [f64; 4] {
+    if M::REFERENCE {
+        x.map(M::tanh)
+    } else {
+        fastmath::tanh4_estrin(F64x4(x)).0
+    }
+}
+
 /// [`universal_joint`] with the functions of `M`.
 #[inline(always)]
 pub(super) fn universal_joint_with<M: Math>(c: f64, theta: f64) -> (f64, f64, f64) {
-    let (s, co) = M::sin_cos(theta);
+    let (s, co) = chain_sin_cos::<M>(theta);
     let sc = s * co;
-    let theta_k = theta + M::atan2(sc * (1.0 - c), c * co * co + s * s);
+    let theta_k = theta + chain_atan2::<M>(sc * (1.0 - c), c * co * co + s * s);
     let d = c * c * co * co + s * s;
     let r = c / d;
     let dr = -2.0 * c * sc * (1.0 - c * c) / (d * d);
@@ -83,12 +117,12 @@ pub(super) fn ramp(x: f64, b: f64, inv_b: f64) -> (f64, f64) {
     }
 }
 
-/// tanh(x / eps) and its derivative with respect to x, with `inv_eps` =
-/// 1/eps.
+/// Four smooth signs tanh(x / eps) and their derivatives with respect to
+/// x, with `inv_eps` = 1/eps, evaluated side by side.
 #[inline(always)]
-pub(super) fn smooth_sign<M: Math>(x: f64, inv_eps: f64) -> (f64, f64) {
-    let t = M::tanh(x * inv_eps);
-    (t, (1.0 - t * t) * inv_eps)
+pub(super) fn smooth_signs<M: Math>(x: [f64; 4], inv_eps: [f64; 4]) -> [(f64, f64); 4] {
+    let t = chain_tanh4::<M>(std::array::from_fn(|i| x[i] * inv_eps[i]));
+    std::array::from_fn(|i| (t[i], (1.0 - t[i] * t[i]) * inv_eps[i]))
 }
 
 /// Parameters derived once per `advance`: besides the combinations the
@@ -229,11 +263,25 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let twist = theta_k - d.n * y;
     let ctr = p.torsion_bar_damping_nms_rad;
     let tau = ktr * twist + ctr * (r * om - d.n * v);
+    let om_k = r * om;
+    let fg_ideal = d.n * tau;
+    let power = fg_ideal * v;
+
+    // The four smooth signs side by side: column friction (eq. 24), the
+    // efficiency's power-flow switch (eqs. 31-32), linkage friction (eq.
+    // 33), road-wheel friction (eq. 34).
+    let [(thc, dthc), (the, dthe), (thl, dthl), (thw, dthw)] = smooth_signs::<M>(
+        [om_k, power, v, rd],
+        [
+            d.inv_column_friction_rate,
+            d.inv_efficiency_power_scale,
+            d.inv_linkage_friction_speed,
+            d.inv_road_wheel_friction_rate,
+        ],
+    );
 
     // ---- column, eq. 24 ----
     let inv_ic = d.inv_column_inertia;
-    let om_k = r * om;
-    let (thc, dthc) = smooth_sign::<M>(om_k, d.inv_column_friction_rate);
     let fc = p.column_friction_nm;
     f[TH] = om;
     f[OM] = (-p.column_damping_nms_rad * om
@@ -254,16 +302,12 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     }
 
     // ---- gear, eqs. 31-32, efficiency by power-flow direction ----
-    let fg_ideal = d.n * tau;
-    let power = fg_ideal * v;
-    let (the, dthe) = smooth_sign::<M>(power, d.inv_efficiency_power_scale);
     let eta = d.eta_mean + d.eta_diff * the;
     let fg = fg_ideal * eta;
 
     // ---- linkage, eq. 33 ----
     let inv_ml = d.inv_linkage_mass;
     let ksl = p.wheel_pair_stiffness_nm_rad();
-    let (thl, dthl) = smooth_sign::<M>(v, d.inv_linkage_friction_speed);
     let spring = ksl * (y * d.inv_nm - de); // T_KL, eq. 35
     let gsb = (p.gear_stop_band_m, d.inv_gear_stop_band);
     let (sp, dsp) = ramp(y - d.y_max, gsb.0, gsb.1);
@@ -271,24 +315,20 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let kgs = p.gear_stop_stiffness_n_m;
     let f_stop = -kgs * (sp - sn);
     f[Y] = v;
-    f[V] = (fg + d.kappa_ap * pd
-        - p.linkage_damping_ns_m * v
-        - p.linkage_friction_n * thl
-        - spring * d.inv_nm
-        + f_stop)
-        * inv_ml;
+    // The gear force and the friction, from the smooth signs, added last.
+    let f_other = d.kappa_ap * pd - p.linkage_damping_ns_m * v - spring * d.inv_nm + f_stop;
+    f[V] = (fg + (f_other - p.linkage_friction_n * thl)) * inv_ml;
 
     // ---- road wheels, eqs. 34-35 ----
     let inv_ifw = d.inv_road_wheel_inertia;
-    let (thw, dthw) = smooth_sign::<M>(rd, d.inv_road_wheel_friction_rate);
     let wsb = (p.wheel_stop_band_rad, d.inv_wheel_stop_band);
     let (wp, dwp) = ramp(de - d.d_stop, wsb.0, wsb.1);
     let (wn, dwn) = ramp(-de - d.d_stop, wsb.0, wsb.1);
     let kws = p.wheel_stop_stiffness_nm_rad;
     let t_stop = -kws * (wp - wn);
     f[DE] = rd;
-    f[RD] = (spring + t_align - p.road_wheel_damping_nms_rad * rd - p.road_wheel_friction_nm * thw
-        + t_stop)
+    f[RD] = (spring + t_align - p.road_wheel_damping_nms_rad * rd + t_stop
+        - p.road_wheel_friction_nm * thw)
         * inv_ifw;
 
     // ---- valve and hydraulics, eqs. 26-29 ----

@@ -189,17 +189,20 @@ pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<Red
         }
         y[i] = s;
     }
+    // Back substitution with the pivots' reciprocals (independent of each
+    // other, off the chain), the row just solved subtracted last.
+    let inv_pivot: [f64; R] = std::array::from_fn(|i| 1.0 / lu[i][i]);
     for i in (0..R).rev() {
         let mut s = y[i];
-        for j in i + 1..R {
+        for j in (i + 1..R).rev() {
             let u = F64x4::splat(lu[i][j]);
             for g in 0..GROUPS {
                 s[g] = s[g] - u * y[j][g];
             }
         }
-        let d = F64x4::splat(lu[i][i]);
+        let d = F64x4::splat(inv_pivot[i]);
         for g in 0..GROUPS {
-            y[i][g] = s[g] / d;
+            y[i][g] = s[g] * d;
         }
     }
     // Unscale the rows (z = S z_s) and store by columns.
