@@ -34,7 +34,7 @@ pub use params::{steering_param, SteeringJacobian, SteeringParams};
 
 use crate::model::fastmath::{Libm, Math};
 use equations::{aux_with, rhs, Aux, Derived};
-use solver::{euler_step, rhs_only, ros2_matrix, ros2_step};
+use solver::{euler_step, rhs_only, ros2_matrix, ros2_step, Ros2Matrix};
 
 /// Number of f64 values in the steering state (see [`Steering::state`]).
 ///
@@ -177,19 +177,19 @@ impl Steering {
         let n_sub = (dt_s / p.max_substep_s * (1.0 - 1e-9)).ceil().max(1.0);
         let h = dt_s / n_sub;
         let n_sub = n_sub as usize;
-        let mut matrix = None;
+        // Filled in place by the first substep (and by each with
+        // `SteeringJacobian::PerSubstep`), not moved.
+        let mut matrix = Ros2Matrix::storage();
+        let mut have_matrix = false;
         for _ in 0..n_sub {
             let x0 = self.x;
-            let step = match &matrix {
-                Some(w) if p.shares_jacobian() => {
-                    let f0 = rhs_only::<M>(p, &d, &x0, input, t_align);
-                    ros2_step::<M>(p, &d, w, &x0, &f0, input, t_align)
-                }
-                _ => ros2_matrix::<M>(p, &d, &x0, h, input, t_align).and_then(|(w, f0)| {
-                    let x1 = ros2_step::<M>(p, &d, &w, &x0, &f0, input, t_align);
-                    matrix = Some(w);
-                    x1
-                }),
+            let step = if have_matrix && p.shares_jacobian() {
+                let f0 = rhs_only::<M>(p, &d, &x0, input, t_align);
+                ros2_step::<M>(p, &d, &matrix, &x0, &f0, input, t_align)
+            } else {
+                let f0 = ros2_matrix::<M>(&mut matrix, p, &d, &x0, h, input, t_align);
+                have_matrix = f0.is_some();
+                f0.and_then(|f0| ros2_step::<M>(p, &d, &matrix, &x0, &f0, input, t_align))
             };
             match step {
                 Some(x1) => self.x = x1,

@@ -137,17 +137,26 @@ pub(super) struct ReducedInverse {
 // `ReducedInverse::solve` sums the N columns in a fixed tree.
 const _: () = assert!(N == 11);
 
-/// Number of right-hand sides of [`reduced_inverse`]'s substitutions: the N
+/// Number of right-hand sides of [`reduced_inverse_into`]'s substitutions: the N
 /// columns of b, in three groups of four lanes.
 const GROUPS: usize = N.div_ceil(4);
 
-/// Factorises the scaled iteration matrix `m` (kinematic rows as the
-/// steering equations make them) through its reduced system and forms the
-/// map that solves (I - g J) z = b for the unscaled b: `scale` is the
-/// power-of-two scaling `m` was built with (S^-1 (I - g J) S).
-#[inline(always)]
+/// [`reduced_inverse_into`] into a new value (the tests').
+#[cfg(test)]
 pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<ReducedInverse> {
-    let kinematic = KINEMATIC.map(|(a, r)| m[a][r] * scale[a] / scale[r]);
+    let mut r = ReducedInverse::ZERO;
+    reduced_inverse_into(&mut r, m, scale).then_some(r)
+}
+
+/// Factorises the scaled iteration matrix `m` (kinematic rows as the
+/// steering equations make them) through its reduced system and forms in
+/// `out` the map that solves (I - g J) z = b for the unscaled b: `scale` is
+/// the power-of-two scaling `m` was built with (S^-1 (I - g J) S). Returns
+/// false (`out` then unspecified) if the matrix is singular. In place: the
+/// shared matrix is not copied on its way to the substeps.
+#[inline(always)]
+fn reduced_inverse_into(out: &mut ReducedInverse, m: &[[f64; N]; N], scale: &[f64; N]) -> bool {
+    out.kinematic = KINEMATIC.map(|(a, r)| m[a][r] * scale[a] / scale[r]);
     let mut lu = [[0.0; R]; R];
     for (ri, &i) in REDUCED.iter().enumerate() {
         for (rj, &j) in REDUCED.iter().enumerate() {
@@ -160,7 +169,7 @@ pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<Red
     }
     let mut perm = [0usize; R];
     if !lu_factor(&mut lu, &mut perm) {
-        return None;
+        return false;
     }
     // The right-hand sides of the reduced system for b = the unit vector
     // e_j (j = 0..N), as the unscaled solve forms them: b_s = b / S, then
@@ -206,16 +215,30 @@ pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<Red
         }
     }
     // Unscale the rows (z = S z_s) and store by columns.
-    let mut columns = [[F64x4::splat(0.0); 2]; N];
-    for (ri, &i) in REDUCED.iter().enumerate() {
-        for (j, column) in columns.iter_mut().enumerate() {
-            column[ri / 4].0[ri % 4] = y[ri][j / 4].0[j % 4] * scale[i];
-        }
+    for (j, column) in out.columns.iter_mut().enumerate() {
+        *column = [
+            F64x4(std::array::from_fn(|ri| {
+                y[ri][j / 4].0[j % 4] * scale[REDUCED[ri]]
+            })),
+            F64x4(std::array::from_fn(|l| {
+                let ri = 4 + l;
+                if ri < R {
+                    y[ri][j / 4].0[j % 4] * scale[REDUCED[ri]]
+                } else {
+                    0.0
+                }
+            })),
+        ];
     }
-    Some(ReducedInverse { columns, kinematic })
+    true
 }
 
 impl ReducedInverse {
+    const ZERO: Self = ReducedInverse {
+        columns: [[F64x4([0.0; 4]); 2]; N],
+        kinematic: [0.0; K],
+    };
+
     /// Solves (I - g J) z = b for the unscaled `b`.
     #[inline(always)]
     pub(super) fn solve(&self, b: &[f64; N]) -> [f64; N] {
@@ -290,12 +313,28 @@ enum Factors {
 
 impl Factors {
     #[inline(always)]
-    fn new<M: Math>(mut m: [[f64; N]; N]) -> Option<Self> {
+    fn new<M: Math>(m: [[f64; N]; N]) -> Option<Self> {
+        let mut f = Factors::Reduced(ReducedInverse::ZERO);
+        f.factor_into::<M>(m).then_some(f)
+    }
+
+    /// Factorises `m` into `self`, in place when the reduced form is used
+    /// (the fast path). Returns false if `m` is singular.
+    #[inline(always)]
+    fn factor_into<M: Math>(&mut self, mut m: [[f64; N]; N]) -> bool {
         if !M::REFERENCE && has_kinematic_rows(&m) {
-            return reduced_inverse(&m, &SCALE).map(Factors::Reduced);
+            if !matches!(self, Factors::Reduced(_)) {
+                *self = Factors::Reduced(ReducedInverse::ZERO);
+            }
+            return match self {
+                Factors::Reduced(r) => reduced_inverse_into(r, &m, &SCALE),
+                Factors::Full(..) => false,
+            };
         }
         let mut perm = [0usize; N];
-        lu_factor(&mut m, &mut perm).then_some(Factors::Full(m, perm))
+        let regular = lu_factor(&mut m, &mut perm);
+        *self = Factors::Full(m, perm);
+        regular
     }
 
     /// Solves (I - g J) k = b, unscaling the result.
@@ -329,22 +368,36 @@ pub(super) struct Ros2Matrix {
     h: f64,
 }
 
-/// Evaluates f and the Jacobian at `x` and factorises I - gamma h J: the
-/// matrix every ROS2 substep of one advance reuses (see [`ros2_step`]).
-/// Returns the matrix and f(x), or None if the matrix is singular.
+impl Ros2Matrix {
+    /// Storage for [`ros2_matrix`] to fill (not yet a valid matrix).
+    #[inline(always)]
+    pub(super) fn storage() -> Self {
+        Ros2Matrix {
+            factors: Factors::Reduced(ReducedInverse::ZERO),
+            h: 0.0,
+        }
+    }
+}
+
+/// Evaluates f and the Jacobian at `x` and factorises I - gamma h J into
+/// `w`: the matrix every ROS2 substep of one advance reuses (see
+/// [`ros2_step`]). Returns f(x), or None if the matrix is singular.
 #[inline(always)]
 pub(super) fn ros2_matrix<M: Math>(
+    w: &mut Ros2Matrix,
     p: &SteeringParams,
     d: &Derived,
     x: &[f64; N],
     h: f64,
     theta_sw: f64,
     t_align: f64,
-) -> Option<(Ros2Matrix, [f64; N])> {
+) -> Option<[f64; N]> {
     let mut j = [[0.0; N]; N];
     let (f0, _) = rhs_with::<M, true>(p, d, x, theta_sw, t_align, &mut j);
-    let factors = Factors::new::<M>(iteration_matrix(&j, GAMMA * h))?;
-    Some((Ros2Matrix { factors, h }, f0))
+    w.h = h;
+    w.factors
+        .factor_into::<M>(iteration_matrix(&j, GAMMA * h))
+        .then_some(f0)
 }
 
 /// One step of the L-stable second-order Rosenbrock method ROS2:
