@@ -23,8 +23,10 @@
 //! public API.
 //!
 //! Integration: second-order L-stable Rosenbrock method ROS2 (Verwer et al.
-//! 1999) with the analytic Jacobian, one LU of an 11 x 11 matrix per step, steps of
-//! at most [`SteeringParams::max_substep_s`]. Allocation-free.
+//! 1999) with the analytic Jacobian, one factorisation of the 11 x 11
+//! iteration matrix per advance shared by its substeps of at most
+//! [`SteeringParams::max_substep_s`] (on the fast path through the reduced
+//! 7 x 7 system's explicit inverse). Allocation-free.
 
 mod equations;
 mod params;

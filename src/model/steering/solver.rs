@@ -1,6 +1,8 @@
 //! Integration of the steering ODE: the L-stable Rosenbrock method ROS2 with
 //! the analytic Jacobian and a linearly implicit Euler fallback, each
-//! solving (I - g h J) k = b through one LU of the scaled 11 x 11 matrix.
+//! solving (I - g h J) k = b through one factorisation of the scaled
+//! 11 x 11 matrix: its LU (the reference evaluation) or the explicit
+//! inverse of its reduced 7 x 7 system (the fast one, [`ReducedInverse`]).
 
 use super::equations::{rhs_with, Derived};
 use super::{SteeringParams, DE, N, OM, PD, PM, PS, RD, SW, SWR, TH, V, Y};
@@ -301,8 +303,8 @@ pub(super) fn iteration_matrix(j: &[[f64; N]; N], g: f64) -> [[f64; N]; N] {
 }
 
 /// The factorisation of the scaled iteration matrix a step uses: the full
-/// 9 x 9 LU (the reference evaluation, whose bits it keeps) or the reduced
-/// one.
+/// 11 x 11 LU (the reference evaluation, whose bits it keeps) or the
+/// reduced system's explicit inverse.
 // On the stack for one substep: boxing the large variant would allocate on
 // the stepping path.
 #[allow(clippy::large_enum_variant)]
