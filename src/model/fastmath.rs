@@ -15,6 +15,8 @@
 //! [`Math`] selects the implementation at compile time, so that one formula
 //! serves the reference path ([`Libm`]) and the fast path ([`Fast`]).
 
+use std::ops::{Add, Mul};
+
 use crate::model::lanes::{F64x4, Mask4, U64x4};
 
 /// The elementary functions a formula needs.
@@ -177,13 +179,75 @@ const ROUNDER: f64 = 6755399441055744.0;
 /// Arguments of sin/cos beyond which the three-part reduction loses bits.
 const TRIG_FAST_LIMIT: f64 = 1.0e5;
 
-#[inline(always)]
-fn horner<const N: usize>(c: &[f64; N], x: f64) -> f64 {
-    let mut s = c[N - 1];
-    for k in (0..N - 1).rev() {
-        s = s * x + c[k];
+/// What the polynomial schemes below need: f64 and its four lanes.
+trait Ring: Copy + Add<Output = Self> + Mul<Output = Self> {
+    fn splat(v: f64) -> Self;
+}
+
+impl Ring for f64 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        v
     }
-    s
+}
+
+impl Ring for F64x4 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        F64x4::splat(v)
+    }
+}
+
+// The polynomials with coefficients `c` (constant term first) by Estrin's
+// scheme: adjacent terms paired with x, the pairs with x^2, then x^4 and
+// x^8. The chain of dependent operations is log2(N) multiply-adds long
+// where Horner's is N - 1: the kernels are bound by latency, not by the
+// few extra multiplications. Written out, so that nothing is left to the
+// optimiser's unrolling.
+
+#[inline(always)]
+fn estrin6<T: Ring>(c: &[f64; 6], x: T) -> T {
+    let k = c.map(T::splat);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let p0 = k[0] + k[1] * x;
+    let p1 = k[2] + k[3] * x;
+    let p2 = k[4] + k[5] * x;
+    (p0 + p1 * x2) + p2 * x4
+}
+
+#[inline(always)]
+fn estrin10<T: Ring>(c: &[f64; 10], x: T) -> T {
+    let k = c.map(T::splat);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p0 = k[0] + k[1] * x;
+    let p1 = k[2] + k[3] * x;
+    let p2 = k[4] + k[5] * x;
+    let p3 = k[6] + k[7] * x;
+    let p4 = k[8] + k[9] * x;
+    let q0 = p0 + p1 * x2;
+    let q1 = p2 + p3 * x2;
+    (q0 + q1 * x4) + p4 * x8
+}
+
+#[inline(always)]
+fn estrin12<T: Ring>(c: &[f64; 12], x: T) -> T {
+    let k = c.map(T::splat);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p0 = k[0] + k[1] * x;
+    let p1 = k[2] + k[3] * x;
+    let p2 = k[4] + k[5] * x;
+    let p3 = k[6] + k[7] * x;
+    let p4 = k[8] + k[9] * x;
+    let p5 = k[10] + k[11] * x;
+    let q0 = p0 + p1 * x2;
+    let q1 = p2 + p3 * x2;
+    let q2 = p4 + p5 * x2;
+    (q0 + q1 * x4) + q2 * x8
 }
 
 /// atan(x), |error| below 2 ulp; NaN for NaN, +-pi/2 at +-infinity.
@@ -217,7 +281,7 @@ pub fn atan(x: f64) -> f64 {
     };
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * horner(&ATAN_P, z) + off_lo));
+    let r = off_hi + (t + (t * z * estrin12(&ATAN_P, z) + off_lo));
     r.copysign(x)
 }
 
@@ -225,8 +289,8 @@ pub fn atan(x: f64) -> f64 {
 #[inline(always)]
 fn sin_cos_kernel(r: f64) -> (f64, f64) {
     let z = r * r;
-    let s = r + r * z * horner(&SIN_S, z);
-    let c = 1.0 - 0.5 * z + z * z * horner(&COS_K, z);
+    let s = r + r * z * estrin6(&SIN_S, z);
+    let c = 1.0 - 0.5 * z + z * z * estrin6(&COS_K, z);
     (s, c)
 }
 
@@ -293,7 +357,7 @@ fn expm1_small_positive(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let expm1_r = r + r * r * horner(&EXP_X, r);
+    let expm1_r = r + r * r * estrin10(&EXP_X, r);
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     if k_int == 0 {
         return expm1_r;
@@ -308,7 +372,7 @@ fn exp_kernel(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let p = 1.0 + (r + r * r * horner(&EXP_X, r));
+    let p = 1.0 + (r + r * r * estrin10(&EXP_X, r));
     // 2^k from the integer k in the low bits of `shifted`.
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     let scale = f64::from_bits(((k_int + 1023) as u64) << 52);
@@ -335,7 +399,7 @@ pub fn atan4(x: F64x4) -> F64x4 {
     );
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * z.horner(&ATAN_P) + off_lo));
+    let r = off_hi + (t + (t * z * estrin12(&ATAN_P, z) + off_lo));
     r.copysign(x)
 }
 
@@ -351,8 +415,8 @@ pub fn sin4(x: F64x4) -> F64x4 {
     let k = shifted - rounder;
     let r = ((x - k * F64x4::splat(PIO2_1)) - k * F64x4::splat(PIO2_2)) - k * F64x4::splat(PIO2_3);
     let z = r * r;
-    let s = r + r * z * z.horner(&SIN_S);
-    let c = F64x4::splat(1.0) - F64x4::splat(0.5) * z + z * z * z.horner(&COS_K);
+    let s = r + r * z * estrin6(&SIN_S, z);
+    let c = F64x4::splat(1.0) - F64x4::splat(0.5) * z + z * z * estrin6(&COS_K, z);
     let q = shifted.to_bits();
     let v = Mask4::from_low_bit(q).select(c, s);
     // Quadrants 2 and 3 negate: bit 1 of q into the sign bit.
@@ -370,7 +434,7 @@ pub fn exp4(x: F64x4) -> F64x4 {
     let shifted = x * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
     let k = shifted - rounder;
     let r = (x - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let p = F64x4::splat(1.0) + (r + r * r * r.horner(&EXP_X));
+    let p = F64x4::splat(1.0) + (r + r * r * estrin10(&EXP_X, r));
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
