@@ -403,6 +403,32 @@ pub fn atan4(x: F64x4) -> F64x4 {
     r.copysign(x)
 }
 
+/// atan(y / x) of four lanes for x > 0, from y and x with the one division
+/// of the argument reduction: t = y / x, (y - x) / (y + x) or -x / y in
+/// place of the reduction of the quotient, which would divide twice in
+/// series. Within 2 ulp of atan2(y, x), as [`atan`].
+#[inline(always)]
+pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
+    let ay = y.abs();
+    let big = ay.gt(F64x4::splat(TAN_3PI_8) * x);
+    let mid = ay.gt(F64x4::splat(TAN_PI_8) * x);
+    let num = big.select(-x, mid.select(ay - x, ay));
+    let den = big.select(ay, mid.select(ay + x, x));
+    let zero = F64x4::splat(0.0);
+    let off_hi = big.select(
+        F64x4::splat(PI_2_HI),
+        mid.select(F64x4::splat(PI_4_HI), zero),
+    );
+    let off_lo = big.select(
+        F64x4::splat(PI_2_LO),
+        mid.select(F64x4::splat(PI_4_LO), zero),
+    );
+    let t = num / den;
+    let z = t * t;
+    let r = off_hi + (t + (t * z * estrin12(&ATAN_P, z) + off_lo));
+    r.copysign(y)
+}
+
 /// [`sin`] of four lanes, lane by lane the same bits: the kernel for all
 /// four when every lane is in its range, else [`sin`] lane by lane.
 #[inline(always)]
@@ -549,6 +575,30 @@ mod tests {
         assert_eq!((s.0[0], s.0[1]), (sin(0.3), 2e5f64.sin()));
         assert!(s.0[2].is_nan() && e.0[2].is_nan());
         assert_eq!((e.0[0], e.0[3]), (exp(0.3), 0.0));
+    }
+
+    #[test]
+    fn atan_of_a_ratio_is_within_two_ulp_of_atan2() {
+        // Every reduction branch, both signs, and x across the magnitudes
+        // of the slip denominators and peak-slip reciprocals.
+        let mut w: f64 = 0.0;
+        let n = 200_000;
+        for x in [1e-3, 0.07, 1.0, 3.0, 41.0, 1e4] {
+            for i in 0..n {
+                let q = 1e-6 * (1e8f64).powf(i as f64 / n as f64);
+                let y = F64x4([q * x, -q * x, 0.5 * q * x, -2.0 * q * x]);
+                let a = atan_ratio4(y, F64x4::splat(x));
+                for k in 0..4 {
+                    w = w.max(ulps(a.0[k], y.0[k].atan2(x)));
+                }
+            }
+        }
+        assert!(w <= 2.0, "atan(y / x) error {w} ulp");
+        let a = atan_ratio4(F64x4([0.0, -0.0, 1e300, -1e300]), F64x4::splat(2.0));
+        assert_eq!(a.0[0].to_bits(), 0f64.to_bits());
+        assert_eq!(a.0[1].to_bits(), (-0f64).to_bits());
+        assert_eq!(a.0[2], std::f64::consts::FRAC_PI_2);
+        assert_eq!(a.0[3], -std::f64::consts::FRAC_PI_2);
     }
 
     #[test]

@@ -245,6 +245,8 @@ struct PeakSlipTable {
     /// tan(pi / (2 C)), the value of phi at the peak.
     target: f64,
     step_kn: f64,
+    /// 1 / step_kn: the table's index is a product, not a division.
+    inv_step_kn: f64,
     /// (1/u*, d(1/u*)/dFz per kN) at the nodes; `None`: Newton at every call.
     nodes: Option<[[f64; 2]; PEAK_TABLE_INTERVALS + 1]>,
 }
@@ -258,6 +260,7 @@ impl PeakSlipTable {
         let mut table = Self {
             target,
             step_kn,
+            inv_step_kn: 1.0 / step_kn,
             nodes: None,
         };
         // E is a quadratic in Fz: its largest value on the range is at an
@@ -305,7 +308,7 @@ impl PeakSlipTable {
         fz_kn: f64,
         e: f64,
     ) -> f64 {
-        let s = fz_kn / self.step_kn;
+        let s = fz_kn * self.inv_step_kn;
         let i = (s as usize).min(PEAK_TABLE_INTERVALS - 1);
         let t = s - i as f64;
         let ([w0, m0], [w1, m1]) = (nodes[i], nodes[i + 1]);
@@ -318,19 +321,21 @@ impl PeakSlipTable {
             + (t3 - t2) * h * m1;
         let u = 1.0 / w;
         let phi = u - e * (u - M::atan(u)) - self.target;
-        let dphi = 1.0 - e * u * u / (1.0 + u * u);
-        u - phi / dphi
+        // Newton's step phi / phi' with phi' = (1 + (1 - E) u^2) / (1 + u^2)
+        // as one quotient.
+        let u2 = u * u;
+        u - phi * (1.0 + u2) / (1.0 + (1.0 - e) * u2)
     }
 
-    /// Peak slips of four lanes in the channel's unit, as
-    /// [`MagicFormulaFactors::peak_slip`].
+    /// The roots u* = B x* of four lanes (infinite where the curve has no
+    /// peak): [`MagicFormulaFactors::peak_slip`] is u* / |B|.
     #[inline(always)]
-    fn peak_slip4(&self, f: &Factors4, fz_kn: F64x4) -> F64x4 {
-        let u = match &self.nodes {
+    fn peak_u4(&self, f: &Factors4, fz_kn: F64x4) -> F64x4 {
+        match &self.nodes {
             Some(nodes) => {
                 // The four lanes' table rows, then the interpolation and
                 // the Newton step in lanes.
-                let s = fz_kn / F64x4::splat(self.step_kn);
+                let s = fz_kn * F64x4::splat(self.inv_step_kn);
                 let mut t = F64x4::splat(0.0);
                 let (mut w0, mut m0, mut w1, mut m1) = (t, t, t, t);
                 for i in 0..4 {
@@ -347,16 +352,16 @@ impl PeakSlipTable {
                     + (t3 - two * t2 + t) * h * m0
                     + (three * t2 - two * t3) * w1
                     + (t3 - t2) * h * m1;
+                // atan(1 / w) from w itself: the reciprocal and the
+                // kernel's reduction run side by side, not in series.
                 let u = one / w;
-                let phi = u - f.e * (u - fastmath::atan4(u)) - F64x4::splat(self.target);
-                let dphi = one - f.e * u * u / (one + u * u);
-                u - phi / dphi
+                let atan_u = fastmath::atan_ratio4(one, w);
+                let phi = u - f.e * (u - atan_u) - F64x4::splat(self.target);
+                let u2 = u * u;
+                u - phi * (one + u2) / (one + f.one_minus_e * u2)
             }
             None => F64x4(f.e.0.map(|e| peak_u(e, self.target))),
-        };
-        let b = f.b.abs();
-        b.lt(F64x4::splat(1e-12))
-            .select(F64x4::splat(f64::INFINITY), u / b)
+        }
     }
 }
 
@@ -367,6 +372,8 @@ struct Factors4 {
     c: f64,
     d: F64x4,
     e: F64x4,
+    /// 1 - E, for eq. 8's argument as (1 - E) B x + E atan(B x).
+    one_minus_e: F64x4,
 }
 
 impl Factors4 {
@@ -388,18 +395,27 @@ impl Factors4 {
             };
         let d = (a[0] * fz * fz + a[1] * fz) * F64x4::splat(mu);
         let e = a[5] * fz * fz + a[6] * fz + a[7];
+        // 1 / (C D) is ready long before BCD's transcendental chain ends.
+        let inv_cd = F64x4::splat(1.0) / (F64x4::splat(c) * d);
         let b = d
             .abs()
             .gt(F64x4::splat(1e-12))
-            .select(bcd / (F64x4::splat(c) * d), F64x4::splat(0.0));
-        Self { b, c, d, e }
+            .select(bcd * inv_cd, F64x4::splat(0.0));
+        let one_minus_e = F64x4::splat(1.0) - e;
+        Self {
+            b,
+            c,
+            d,
+            e,
+            one_minus_e,
+        }
     }
 
-    /// [`MagicFormulaFactors::eval`] with the kernels of [`fastmath`], lane by lane.
+    /// [`MagicFormulaFactors::eval`] at B x = `bx`, with the kernels of
+    /// [`fastmath`], lane by lane.
     #[inline(always)]
-    fn eval(&self, x: F64x4) -> F64x4 {
-        let bx = self.b * x;
-        let inner = bx - self.e * (bx - fastmath::atan4(bx));
+    fn eval_at_bx(&self, bx: F64x4) -> F64x4 {
+        let inner = self.one_minus_e * bx + self.e * fastmath::atan4(bx);
         self.d * fastmath::sin4(F64x4::splat(self.c) * fastmath::atan4(inner))
     }
 }
@@ -450,8 +466,15 @@ pub struct TyreLoads4 {
     lat: Factors4,
     lon: Factors4,
     ali: Factors4,
-    alpha_peak: F64x4,
-    kappa_peak: F64x4,
+    /// 1 / peak slip angle, 1/deg, and 1 / peak slip ratio, 1/%: the
+    /// normalised slips are products.
+    inv_alpha_peak: F64x4,
+    inv_kappa_peak: F64x4,
+    /// B times the peak slip of each channel's axis (the lateral one for
+    /// the aligning moment): B x at the combined slip s is s times these.
+    bx_peak_lat: F64x4,
+    bx_peak_lon: F64x4,
+    bx_peak_ali: F64x4,
 }
 
 /// Tyre forces for a normal load, a slip angle and a slip ratio.
@@ -519,6 +542,8 @@ pub fn tyre_forces(p: &TyreParams, fz_n: f64, slip_angle_rad: f64, slip_ratio: f
 #[derive(Clone, Debug)]
 pub struct Tyre {
     params: TyreParams,
+    /// 1 / [`TyreParams::load_scale`].
+    inv_load_scale: f64,
     lateral_peak: PeakSlipTable,
     longitudinal_peak: PeakSlipTable,
 }
@@ -526,6 +551,7 @@ pub struct Tyre {
 impl Tyre {
     pub fn new(params: &TyreParams) -> Self {
         Self {
+            inv_load_scale: 1.0 / params.load_scale(),
             lateral_peak: PeakSlipTable::new(&params.lateral, params.max_fit_load_kn),
             longitudinal_peak: PeakSlipTable::new(&params.longitudinal, params.max_fit_load_kn),
             params: params.clone(),
@@ -576,22 +602,35 @@ impl Tyre {
         let loaded = fz_n.gt(zero);
         let fz_kn_raw = loaded.select(fz_n, F64x4::splat(1.0)) * F64x4::splat(1e-3);
         // The 1987 tyre's load (similarity), as in tyre_forces.
-        let fz_kn = (fz_kn_raw / F64x4::splat(p.load_scale())).min(F64x4::splat(p.max_fit_load_kn));
+        let fz_kn =
+            (fz_kn_raw * F64x4::splat(self.inv_load_scale)).min(F64x4::splat(p.max_fit_load_kn));
         let load_scale = fz_kn_raw / fz_kn;
         let (mu, k) = (p.road_friction, p.cornering_stiffness_scale);
         let lat = Factors4::new(&p.lateral, Stiffness::Lateral, fz_kn, mu, k);
         let lon = Factors4::new(&p.longitudinal, Stiffness::Exponential, fz_kn, mu, 1.0);
         let ali = Factors4::new(&p.aligning, Stiffness::Exponential, fz_kn, mu, k);
-        let alpha_peak = self.lateral_peak.peak_slip4(&lat, fz_kn);
-        let kappa_peak = self.longitudinal_peak.peak_slip4(&lon, fz_kn);
+        let u_lat = self.lateral_peak.peak_u4(&lat, fz_kn);
+        let u_lon = self.longitudinal_peak.peak_u4(&lon, fz_kn);
+        // Peak slip u* / |B|, infinite where |B| < 1e-12 (as peak_slip):
+        // there the normalised slip is 0 and B x = B s inf.
+        let inf = F64x4::splat(f64::INFINITY);
+        let (abs_b_lat, abs_b_lon) = (lat.b.abs(), lon.b.abs());
+        let (flat_lat, flat_lon) = (
+            abs_b_lat.lt(F64x4::splat(1e-12)),
+            abs_b_lon.lt(F64x4::splat(1e-12)),
+        );
+        let inv_abs_b_lat = F64x4::splat(1.0) / abs_b_lat;
         TyreLoads4 {
             loaded,
             load_scale,
+            inv_alpha_peak: flat_lat.select(zero, abs_b_lat / u_lat),
+            inv_kappa_peak: flat_lon.select(zero, abs_b_lon / u_lon),
+            bx_peak_lat: flat_lat.select(lat.b * inf, u_lat.copysign(lat.b)),
+            bx_peak_lon: flat_lon.select(lon.b * inf, u_lon.copysign(lon.b)),
+            bx_peak_ali: flat_lat.select(ali.b * inf, ali.b * (u_lat * inv_abs_b_lat)),
             lat,
             lon,
             ali,
-            alpha_peak,
-            kappa_peak,
         }
     }
 
@@ -605,30 +644,22 @@ impl Tyre {
     ) -> TyreForces4 {
         let p = &self.params;
         let zero = F64x4::splat(0.0);
-        let TyreLoads4 {
-            loaded,
-            load_scale,
-            lat,
-            lon,
-            ali,
-            alpha_peak,
-            kappa_peak,
-        } = *l;
+        let l = *l;
         let alpha_deg = F64x4(slip_angle_rad.map(f64::to_degrees));
-        let sy = alpha_deg / alpha_peak;
-        let sx = F64x4(*slip_ratio) * F64x4::splat(100.0) / kappa_peak;
+        let sy = alpha_deg * l.inv_alpha_peak;
+        let sx = F64x4(*slip_ratio) * F64x4::splat(100.0) * l.inv_kappa_peak;
         let s = (sx * sx + sy * sy).sqrt();
-        let fx0 = lon.eval(s * kappa_peak);
-        let x_lat = s * alpha_peak;
-        let fy0 = lat.eval(x_lat);
-        let mz0 = ali.eval(x_lat);
-        let live = loaded & s.ge(F64x4::splat(1e-12));
-        let fx = live.select(fx0 * sx / s * load_scale, zero);
-        let fy = live.select(-fy0 * sy / s * load_scale, zero);
-        let mz = live.select(
-            -mz0 * sy / s * load_scale * F64x4::splat(p.trail_scale),
-            zero,
-        );
+        // The direction cosines and scales, computed while the curves are.
+        let scale_over_s = l.load_scale / s;
+        let (wx, wy) = (sx * scale_over_s, -sy * scale_over_s);
+        let wz = wy * F64x4::splat(p.trail_scale);
+        let fx0 = l.lon.eval_at_bx(s * l.bx_peak_lon);
+        let fy0 = l.lat.eval_at_bx(s * l.bx_peak_lat);
+        let mz0 = l.ali.eval_at_bx(s * l.bx_peak_ali);
+        let live = l.loaded & s.ge(F64x4::splat(1e-12));
+        let fx = live.select(fx0 * wx, zero);
+        let fy = live.select(fy0 * wy, zero);
+        let mz = live.select(mz0 * wz, zero);
         TyreForces4 {
             fx_n: fx.0,
             fy_n: fy.0,
