@@ -92,6 +92,12 @@ impl F64x4 {
         F64x4(lanes!(|i: usize| self.0[i].min(o.0[i])))
     }
 
+    /// Lane-wise `f64::max` (the other lane where one is NaN).
+    #[inline(always)]
+    pub fn max(self, o: Self) -> Self {
+        F64x4(lanes!(|i: usize| self.0[i].max(o.0[i])))
+    }
+
     /// The magnitude of `self` with the sign of `sign`, lane-wise.
     #[inline(always)]
     pub fn copysign(self, sign: Self) -> Self {

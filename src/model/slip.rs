@@ -9,7 +9,8 @@
 //! velocity in the wheel frame, which equals eq. 22's "- delta_f" for small
 //! angles and stays correct for large ones.
 
-use crate::model::fastmath::{Libm, Math};
+use crate::model::fastmath::{self, Libm, Math};
+use crate::model::lanes::{F64x4, Mask4};
 
 /// Speed below which the slip denominators are held at this value, m/s.
 ///
@@ -64,6 +65,38 @@ pub fn slip_ratio(v_wheel_x: f64, omega_rad_s: f64, radius_m: f64) -> f64 {
     (omega_rad_s * radius_m - v_wheel_x) / denom
 }
 
+/// The four wheels of a body moving with (`v_x`, `v_y`, `yaw_rate`), wheel i
+/// at (`x_m[i]`, `y_m[i]`) and spinning at `omega_rad_s[i]`, the wheels of
+/// `steered` turned by the angle whose sine and cosine are given: their
+/// slip angles, rad, and slip ratios, as [`slip_angle`] and [`slip_ratio`]
+/// with the fast kernels in [`F64x4`] lanes. The slip angle takes atan of
+/// the quotient with the one division of [`fastmath::atan_ratio4`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn slips4(
+    v_x: f64,
+    v_y: f64,
+    yaw_rate: f64,
+    x_m: &[f64; 4],
+    y_m: &[f64; 4],
+    steered: Mask4,
+    sin_steer: f64,
+    cos_steer: f64,
+    omega_rad_s: &[f64; 4],
+    radius_m: f64,
+) -> ([f64; 4], [f64; 4]) {
+    let r = F64x4::splat(yaw_rate);
+    let vcx = F64x4::splat(v_x) - r * F64x4(*y_m);
+    let vcy = F64x4::splat(v_y) + r * F64x4(*x_m);
+    let (s, c) = (F64x4::splat(sin_steer), F64x4::splat(cos_steer));
+    let vwx = steered.select(vcx * c + vcy * s, vcx);
+    let vwy = steered.select(-vcx * s + vcy * c, vcy);
+    let denom = vwx.abs().max(F64x4::splat(LOW_SPEED_M_S));
+    let angle = fastmath::atan_ratio4(vwy, denom);
+    let ratio = (F64x4(*omega_rad_s) * F64x4::splat(radius_m) - vwx) / denom;
+    (angle.0, ratio.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -90,6 +123,37 @@ mod tests {
         let (wx, wy) = to_wheel_frame(vx, vy, steer);
         assert!(slip_angle(wx, wy).abs() < 1e-12);
         assert!((wx - vx.hypot(vy)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn four_lane_slips_are_the_scalar_slips() {
+        let (x_m, y_m) = ([1.2, 1.2, -2.2, -2.2], [0.95, -0.95, 0.95, -0.95]);
+        let steered = Mask4([u64::MAX, u64::MAX, 0, 0]);
+        let omega = [30.0, 35.0, 0.0, -4.0];
+        let radius = 0.47;
+        for (vx, vy, yaw_rate, steer) in [
+            (16.0, 0.3, 0.2, 0.05),
+            (-5.0, 1.0, -0.4, -0.3),
+            (0.5, -2.0, 1.5, 0.6),
+            (0.0, 0.0, 0.0, 0.0),
+        ] {
+            let (sn, cs) = f64::sin_cos(steer);
+            let (angle, ratio) = slips4(
+                vx, vy, yaw_rate, &x_m, &y_m, steered, sn, cs, &omega, radius,
+            );
+            for i in 0..4 {
+                let (cx, cy) = wheel_centre_velocity(vx, vy, yaw_rate, x_m[i], y_m[i]);
+                let (wx, wy) = if i < 2 {
+                    rotate_to_wheel_frame(cx, cy, sn, cs)
+                } else {
+                    (cx, cy)
+                };
+                let tol = 4.0 * f64::EPSILON;
+                let a = slip_angle(wx, wy);
+                assert!((angle[i] - a).abs() <= tol * a.abs(), "{} {a}", angle[i]);
+                assert_eq!(ratio[i], slip_ratio(wx, omega[i], radius));
+            }
+        }
     }
 
     #[test]

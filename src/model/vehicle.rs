@@ -7,6 +7,7 @@ use crate::model::fastmath::{Fast, Libm, Math};
 use crate::model::gun::{turret_drive_torque_nm, Ammunition, FiringState, GunParams};
 use crate::model::handling::HandlingParams;
 use crate::model::kingpin::{KingpinGeometry, KingpinParams};
+use crate::model::lanes::Mask4;
 use crate::model::params::{
     check_specs, param_struct, Expected, ParamError, ParamSpec, Range, Unit,
 };
@@ -608,6 +609,64 @@ struct Derived {
     tip_over_roll_rad: f64,
     tip_over_pitch_forward_rad: f64,
     tip_over_pitch_backward_rad: f64,
+    /// Reciprocals of the constant masses, inertias, lengths and
+    /// determinants the derivative divides by: on the RK4 stages' chain a
+    /// product takes 3-4 cycles where a division takes 13.
+    inv: Reciprocals,
+}
+
+/// 1 / the constants of [`Vehicle::derivative_with`]'s divisions.
+#[derive(Clone, Copy, Debug)]
+struct Reciprocals {
+    /// 1 / hull yaw inertia, 1/(kg m^2).
+    hull_yaw_inertia_1_kg_m2: f64,
+    /// 1 / turret inertia, 1/(kg m^2).
+    turret_inertia_1_kg_m2: f64,
+    /// 1 / track width, 1/m.
+    track_1_m: f64,
+    /// 1 / (2 wheelbase), 1/m.
+    two_wheelbase_1_m: f64,
+    /// 1 / wheel (unsprung corner) mass, 1/kg.
+    wheel_mass_1_kg: f64,
+    /// 1 / sprung mass, 1/kg.
+    sprung_mass_1_kg: f64,
+    /// 1 / wheel spin inertia, 1/(kg m^2).
+    wheel_inertia_1_kg_m2: f64,
+    /// sum over the axles of (h - h_rc) 2 m_u, kg m: the roll equation's
+    /// coupling to the axles' lateral acceleration.
+    roll_link_inertia_kg_m: f64,
+    /// 1 / the determinant of the lateral-roll system, 1/(kg^2 m^2).
+    lateral_det_1_kg2_m2: f64,
+    /// 1 / the determinant of the longitudinal-pitch system, 1/(kg^2 m^2).
+    longitudinal_det_1_kg2_m2: f64,
+}
+
+impl Reciprocals {
+    fn new(p: &VehicleParams, total_mass_kg: f64, hull_yaw_inertia_kg_m2: f64) -> Self {
+        let r = &p.ride;
+        let (m, ms, h) = (total_mass_kg, r.sprung_mass_kg, r.cg_height_m);
+        let unsprung_axle = 2.0 * r.wheel_mass_kg;
+        let roll_arm = r.roll_arm_m();
+        let roll_link_inertia_kg_m = r
+            .roll_centre_heights_m()
+            .iter()
+            .map(|hrc| (h - hrc) * unsprung_axle)
+            .sum::<f64>();
+        let lateral_det = m * r.roll_inertia_kg_m2 + ms * roll_arm * roll_link_inertia_kg_m;
+        let longitudinal_det = m * r.pitch_inertia_kg_m2 + ms * h * h * (2.0 * unsprung_axle);
+        Self {
+            hull_yaw_inertia_1_kg_m2: 1.0 / hull_yaw_inertia_kg_m2,
+            turret_inertia_1_kg_m2: 1.0 / p.gun.turret_inertia_kg_m2,
+            track_1_m: 1.0 / r.track_width_m,
+            two_wheelbase_1_m: 1.0 / (2.0 * r.wheelbase_m()),
+            wheel_mass_1_kg: 1.0 / r.wheel_mass_kg,
+            sprung_mass_1_kg: 1.0 / ms,
+            wheel_inertia_1_kg_m2: 1.0 / p.handling.wheel_inertia_kg_m2,
+            roll_link_inertia_kg_m,
+            lateral_det_1_kg2_m2: 1.0 / lateral_det,
+            longitudinal_det_1_kg2_m2: 1.0 / longitudinal_det,
+        }
+    }
 }
 
 impl Derived {
@@ -650,13 +709,15 @@ impl Derived {
         let cg_height_m = (r.sprung_mass_kg * r.cg_height_m
             + 4.0 * r.wheel_mass_kg * h.tyre_radius_m)
             / total_mass_kg;
+        let hull_yaw_inertia_kg_m2 = h.yaw_inertia_kg_m2 - p.gun.turret_inertia_kg_m2;
         Self {
+            inv: Reciprocals::new(p, total_mass_kg, hull_yaw_inertia_kg_m2),
             tyre: Tyre::new(&p.tyre),
             kingpin: KingpinGeometry::new(&p.kingpin, h.tyre_radius_m),
             steering: SteeringConstants::new(&p.steering),
             use_avx2: p.sim.evaluation == Evaluation::Fast && cpu_has_avx2(),
             total_mass_kg,
-            hull_yaw_inertia_kg_m2: h.yaw_inertia_kg_m2 - p.gun.turret_inertia_kg_m2,
+            hull_yaw_inertia_kg_m2,
             wheel_x_m,
             wheel_y_m,
             static_spring_n,
@@ -1234,23 +1295,39 @@ impl Vehicle {
             normal_load_n: d.normal_loads_n(&self.params, x),
             ..WheelForces::default()
         };
-        for i in 0..4 {
-            let (vcx, vcy) = slip::wheel_centre_velocity(
+        if M::REFERENCE {
+            for i in 0..4 {
+                let (vcx, vcy) = slip::wheel_centre_velocity(
+                    x[idx::VX],
+                    x[idx::VY],
+                    x[idx::YAW_RATE],
+                    d.wheel_x_m[i],
+                    d.wheel_y_m[i],
+                );
+                // Rear wheels are not steered: their frame is the body's.
+                let (vwx, vwy) = if i < 2 {
+                    slip::rotate_to_wheel_frame(vcx, vcy, sin_steer, cos_steer)
+                } else {
+                    (vcx, vcy)
+                };
+                w.slip_angle_rad[i] = slip::slip_angle_with::<M>(vwx, vwy);
+                w.slip_ratio[i] =
+                    slip::slip_ratio(vwx, x[idx::OMEGA + i], self.params.handling.tyre_radius_m);
+            }
+        } else {
+            // The front wheels are steered, the rear ones keep the body's frame.
+            (w.slip_angle_rad, w.slip_ratio) = slip::slips4(
                 x[idx::VX],
                 x[idx::VY],
                 x[idx::YAW_RATE],
-                d.wheel_x_m[i],
-                d.wheel_y_m[i],
+                &d.wheel_x_m,
+                &d.wheel_y_m,
+                Mask4([u64::MAX, u64::MAX, 0, 0]),
+                sin_steer,
+                cos_steer,
+                &std::array::from_fn(|i| x[idx::OMEGA + i]),
+                self.params.handling.tyre_radius_m,
             );
-            // Rear wheels are not steered: their frame is the body's.
-            let (vwx, vwy) = if i < 2 {
-                slip::rotate_to_wheel_frame(vcx, vcy, sin_steer, cos_steer)
-            } else {
-                (vcx, vcy)
-            };
-            w.slip_angle_rad[i] = slip::slip_angle_with::<M>(vwx, vwy);
-            w.slip_ratio[i] =
-                slip::slip_ratio(vwx, x[idx::OMEGA + i], self.params.handling.tyre_radius_m);
         }
         if M::REFERENCE {
             w.tyre = d
@@ -1316,9 +1393,10 @@ impl Vehicle {
             (0, 1, r.anti_roll_front_nm_rad),
             (2, 3, r.anti_roll_rear_nm_rad),
         ] {
-            let t = d.wheel_y_m[left] - d.wheel_y_m[right];
-            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) / t;
-            let bar_force = k_bar * (roll - axle_roll) / t;
+            // The wheels' lateral spacing is the track.
+            let inv_t = d.inv.track_1_m;
+            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) * inv_t;
+            let bar_force = k_bar * (roll - axle_roll) * inv_t;
             spring_n[left] -= bar_force;
             spring_n[right] += bar_force;
         }
@@ -1377,7 +1455,7 @@ impl Vehicle {
             turret_drive_torque_nm(&p.gun, u.turret_bearing_rad - turret, x[idx::TURRET_RATE]);
         moments.recoil_nm = trunnion_x * recoil_y;
         moments.turret_reaction_nm = -turret_torque;
-        let yaw_acc = moments.total_nm() / d.hull_yaw_inertia_kg_m2;
+        let yaw_acc = moments.total_nm() * d.inv.hull_yaw_inertia_1_kg_m2;
         f.yaw_moments = moments;
 
         // --- Ride body equations with the handling loads ------------------
@@ -1407,15 +1485,14 @@ impl Vehicle {
         //   I_x phi'' + sum (h - h_rc,i) m_u,i a_y        = M_roll
         let roll_arm = d.roll_arm_m;
         let mut roll_moment = spring_roll - trunnion_dz * recoil_y + roll_arm * roll * spring_sum;
-        let mut link_inertia = 0.0;
         for (fy, hrc) in fy_axle.iter().zip(d.roll_centre_m) {
             roll_moment += (h - hrc) * fy;
-            link_inertia += (h - hrc) * unsprung_axle;
         }
+        let link_inertia = d.inv.roll_link_inertia_kg_m;
         let ix = r.roll_inertia_kg_m2;
-        let det_y = m * ix + ms * roll_arm * link_inertia;
-        let accel_y = (force_y * ix + ms * roll_arm * roll_moment) / det_y;
-        let roll_acc = (m * roll_moment - link_inertia * force_y) / det_y;
+        let inv_det_y = d.inv.lateral_det_1_kg2_m2;
+        let accel_y = (force_y * ix + ms * roll_arm * roll_moment) * inv_det_y;
+        let roll_acc = (m * roll_moment - link_inertia * force_y) * inv_det_y;
         // Pitch about the sprung CG; the tyres' longitudinal forces (less the
         // wheels' inertia) reach the body at the ground, the recoil at the
         // trunnion; aerodynamic drag is taken at the CG:
@@ -1426,9 +1503,9 @@ impl Vehicle {
             spring_pitch - h * ground_x + trunnion_dz * recoil_x + h * pitch * spring_sum;
         let unsprung = 2.0 * unsprung_axle;
         let iy = r.pitch_inertia_kg_m2;
-        let det_x = m * iy + ms * h * h * unsprung;
-        let accel_x = (force_x * iy - ms * h * pitch_moment) / det_x;
-        let pitch_acc = (m * pitch_moment + h * unsprung * force_x) / det_x;
+        let inv_det_x = d.inv.longitudinal_det_1_kg2_m2;
+        let accel_x = (force_x * iy - ms * h * pitch_moment) * inv_det_x;
+        let pitch_acc = (m * pitch_moment + h * unsprung * force_x) * inv_det_x;
 
         // eq. 18 in a body frame: dv_x/dt = a_x + v_y r, dv_y/dt = a_y - v_x r.
         dx[idx::VX] = accel_x + vy * yaw_rate;
@@ -1439,7 +1516,7 @@ impl Vehicle {
         dx[idx::X] = vx * cy - vy * sy;
         dx[idx::Y] = vx * sy + vy * cy;
         dx[idx::TURRET] = x[idx::TURRET_RATE];
-        dx[idx::TURRET_RATE] = turret_torque / p.gun.turret_inertia_kg_m2 - yaw_acc;
+        dx[idx::TURRET_RATE] = turret_torque * d.inv.turret_inertia_1_kg_m2 - yaw_acc;
 
         // Wheel hop: the links' vertical forces on each axle's wheels carry
         // the geometric load transfer h_rc (F_y - m_u a_y) / t and the
@@ -1447,19 +1524,19 @@ impl Vehicle {
         // through a roll centre that moves sideways as the axle rolls on its
         // tyres, adds W h_rc phi_axle / t. Longitudinally the wheels' inertia
         // m_u a_x R_w / L moves load between the axles.
-        let track = r.track_width_m;
+        let inv_track = d.inv.track_1_m;
         let mut axle_pair_n = [0.0; 2];
         for (k, pair) in axle_pair_n.iter_mut().enumerate() {
             let (left, right) = (2 * k, 2 * k + 1);
-            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) / track;
+            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) * inv_track;
             let hrc = d.roll_centre_m[k];
             let link = fy_axle[k] - unsprung_axle * accel_y;
             *pair = (hrc * link
                 + unsprung_axle * accel_y * hp.tyre_radius_m
                 + d.axle_sprung_weight_n[k] * hrc * axle_roll)
-                / track;
+                * inv_track;
         }
-        let pitch_pair_n = unsprung * accel_x * hp.tyre_radius_m / (2.0 * r.wheelbase_m());
+        let pitch_pair_n = unsprung * accel_x * hp.tyre_radius_m * d.inv.two_wheelbase_1_m;
         for w in Wheel::ALL {
             let i = w as usize;
             let axle = usize::from(!w.is_front());
@@ -1471,10 +1548,10 @@ impl Vehicle {
                 };
             dx[idx::WHEEL_Z + i] = x[idx::WHEEL_Z_RATE + i];
             dx[idx::WHEEL_Z_RATE + i] =
-                (f.normal_load_n[i] - spring_n[i] + up) / r.wheel_mass_kg - g;
+                (f.normal_load_n[i] - spring_n[i] + up) * d.inv.wheel_mass_1_kg - g;
         }
         dx[idx::HEAVE] = x[idx::HEAVE_RATE];
-        dx[idx::HEAVE_RATE] = heave_force / ms;
+        dx[idx::HEAVE_RATE] = heave_force * d.inv.sprung_mass_1_kg;
         dx[idx::ROLL] = roll_rate;
         dx[idx::ROLL_RATE] = roll_acc;
         dx[idx::PITCH] = pitch_rate;
@@ -1503,7 +1580,8 @@ impl Vehicle {
             };
             let reaction = -f.tyre.fx_n[i] * hp.tyre_radius_m;
             let viscous = hp.wheel_viscous_friction_n_m_s * omega;
-            dx[idx::OMEGA + i] = (engine + reaction - brake - viscous) / hp.wheel_inertia_kg_m2;
+            dx[idx::OMEGA + i] =
+                (engine + reaction - brake - viscous) * d.inv.wheel_inertia_1_kg_m2;
         }
         (dx, f)
     }
