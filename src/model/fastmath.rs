@@ -182,6 +182,8 @@ const TRIG_FAST_LIMIT: f64 = 1.0e5;
 /// What the polynomial schemes below need: f64 and its four lanes.
 trait Ring: Copy + Add<Output = Self> + Mul<Output = Self> {
     fn splat(v: f64) -> Self;
+    /// self * a + b rounded once.
+    fn mul_add(self, a: Self, b: Self) -> Self;
 }
 
 impl Ring for f64 {
@@ -189,12 +191,20 @@ impl Ring for f64 {
     fn splat(v: f64) -> Self {
         v
     }
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        f64::mul_add(self, a, b)
+    }
 }
 
 impl Ring for F64x4 {
     #[inline(always)]
     fn splat(v: f64) -> Self {
         F64x4::splat(v)
+    }
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        F64x4::mul_add(self, a, b)
     }
 }
 
@@ -210,10 +220,10 @@ fn estrin6<T: Ring>(c: &[f64; 6], x: T) -> T {
     let k = c.map(T::splat);
     let x2 = x * x;
     let x4 = x2 * x2;
-    let p0 = k[0] + k[1] * x;
-    let p1 = k[2] + k[3] * x;
-    let p2 = k[4] + k[5] * x;
-    (p0 + p1 * x2) + p2 * x4
+    let p0 = k[1].mul_add(x, k[0]);
+    let p1 = k[3].mul_add(x, k[2]);
+    let p2 = k[5].mul_add(x, k[4]);
+    p2.mul_add(x4, p1.mul_add(x2, p0))
 }
 
 #[inline(always)]
@@ -222,14 +232,14 @@ fn estrin10<T: Ring>(c: &[f64; 10], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
-    let p0 = k[0] + k[1] * x;
-    let p1 = k[2] + k[3] * x;
-    let p2 = k[4] + k[5] * x;
-    let p3 = k[6] + k[7] * x;
-    let p4 = k[8] + k[9] * x;
-    let q0 = p0 + p1 * x2;
-    let q1 = p2 + p3 * x2;
-    (q0 + q1 * x4) + p4 * x8
+    let p0 = k[1].mul_add(x, k[0]);
+    let p1 = k[3].mul_add(x, k[2]);
+    let p2 = k[5].mul_add(x, k[4]);
+    let p3 = k[7].mul_add(x, k[6]);
+    let p4 = k[9].mul_add(x, k[8]);
+    let q0 = p1.mul_add(x2, p0);
+    let q1 = p3.mul_add(x2, p2);
+    p4.mul_add(x8, q1.mul_add(x4, q0))
 }
 
 #[inline(always)]
@@ -238,16 +248,16 @@ fn estrin12<T: Ring>(c: &[f64; 12], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
-    let p0 = k[0] + k[1] * x;
-    let p1 = k[2] + k[3] * x;
-    let p2 = k[4] + k[5] * x;
-    let p3 = k[6] + k[7] * x;
-    let p4 = k[8] + k[9] * x;
-    let p5 = k[10] + k[11] * x;
-    let q0 = p0 + p1 * x2;
-    let q1 = p2 + p3 * x2;
-    let q2 = p4 + p5 * x2;
-    (q0 + q1 * x4) + q2 * x8
+    let p0 = k[1].mul_add(x, k[0]);
+    let p1 = k[3].mul_add(x, k[2]);
+    let p2 = k[5].mul_add(x, k[4]);
+    let p3 = k[7].mul_add(x, k[6]);
+    let p4 = k[9].mul_add(x, k[8]);
+    let p5 = k[11].mul_add(x, k[10]);
+    let q0 = p1.mul_add(x2, p0);
+    let q1 = p3.mul_add(x2, p2);
+    let q2 = p5.mul_add(x2, p4);
+    q2.mul_add(x8, q1.mul_add(x4, q0))
 }
 
 /// atan(x), |error| below 2 ulp; NaN for NaN, +-pi/2 at +-infinity.

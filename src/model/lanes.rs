@@ -92,6 +92,13 @@ impl F64x4 {
         F64x4(lanes!(|i: usize| self.0[i].min(o.0[i])))
     }
 
+    /// self * a + b rounded once, lane-wise (one instruction where the CPU
+    /// has FMA and the code is compiled for it, libm's fma otherwise).
+    #[inline(always)]
+    pub fn mul_add(self, a: Self, b: Self) -> Self {
+        F64x4(lanes!(|i: usize| self.0[i].mul_add(a.0[i], b.0[i])))
+    }
+
     /// Lane-wise `f64::max` (the other lane where one is NaN).
     #[inline(always)]
     pub fn max(self, o: Self) -> Self {

@@ -65,9 +65,10 @@ pub enum Evaluation {
     /// tyre evaluation: the model as first written, for accuracy checks.
     Reference,
     /// [`Evaluation::Fast`] compiled for the x86-64 baseline only (SSE2),
-    /// never the AVX2 copy that `Fast` runs where the CPU has AVX2: the two
-    /// give the same bits (no fused multiply-add in either), which
-    /// tests/paper_accuracy.rs checks through this variant.
+    /// never the AVX2 and FMA copy that `Fast` runs where the CPU has both:
+    /// the two give the same bits (the kernels' polynomials use fused
+    /// multiply-adds in both, libm's correctly rounded `fma` here, so this
+    /// variant is slower), which tests/paper_accuracy.rs checks through it.
     FastBaseline,
 }
 
@@ -582,8 +583,9 @@ struct Derived {
     tyre: Tyre,
     kingpin: KingpinGeometry,
     steering: SteeringConstants,
-    /// Whether the derivative runs its AVX2 copy: [`Evaluation::Fast`] on
-    /// a CPU with AVX2.
+    /// Whether the derivative runs its AVX2 copy (compiled with FMA too, for
+    /// the kernels' fused multiply-adds): [`Evaluation::Fast`] on a CPU
+    /// with AVX2 and FMA.
     use_avx2: bool,
     total_mass_kg: f64,
     /// Hull yaw inertia without the turret, kg m^2.
@@ -734,7 +736,7 @@ impl Derived {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 #[inline(never)]
 unsafe fn advance_steering_fast_avx2(
     steering: &mut Steering,
@@ -747,9 +749,11 @@ unsafe fn advance_steering_fast_avx2(
     steering.advance_prepared::<Fast>(p, c, dt_s, driver_input, aligning_nm);
 }
 
+/// AVX2 and FMA, the features of the fast copies.
 fn cpu_has_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2");
+    return std::arch::is_x86_feature_detected!("avx2")
+        && std::arch::is_x86_feature_detected!("fma");
     #[cfg(not(target_arch = "x86_64"))]
     false
 }
@@ -961,7 +965,7 @@ impl Vehicle {
         match self.params.sim.evaluation {
             #[cfg(target_arch = "x86_64")]
             Evaluation::Fast if self.derived.use_avx2 => {
-                // SAFETY: use_avx2 is set only when the CPU has AVX2.
+                // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
                 unsafe { self.step_fast_avx2(dt_s, inputs) }
             }
             Evaluation::Fast | Evaluation::FastBaseline => self.step_with::<Fast>(dt_s, inputs),
@@ -972,7 +976,7 @@ impl Vehicle {
     /// [`Vehicle::step_with`] for [`Fast`] in an AVX2 copy, as the
     /// derivative: the state arithmetic of RK4 in 256-bit vectors.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn step_fast_avx2(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
         self.step_with::<Fast>(dt_s, inputs)
@@ -984,7 +988,7 @@ impl Vehicle {
     fn eval_derivative<M: Math>(&self, x: &State, u: &StepInputs) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.derivative_fast_avx2(x, u) };
         }
         self.derivative_out_of_line::<M>(x, u)
@@ -1006,7 +1010,7 @@ impl Vehicle {
     ) -> WheelForces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.tyres_fast_avx2(x, steer_rad, loads) };
         }
         let (s, c) = M::sin_cos(steer_rad);
@@ -1021,7 +1025,7 @@ impl Vehicle {
     ) -> (WheelForces, Option<TyreLoads4>) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.tyres_and_loads_fast_avx2(x, steer_rad) };
         }
         let (s, c) = M::sin_cos(steer_rad);
@@ -1029,7 +1033,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn tyres_fast_avx2(
         &self,
@@ -1042,7 +1046,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn tyres_and_loads_fast_avx2(
         &self,
@@ -1061,7 +1065,7 @@ impl Vehicle {
     /// [`Vehicle::derivative`] for [`Fast`] with 256-bit vectors: the four
     /// tyres' lanes fit one register.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn derivative_fast_avx2(&self, x: &State, u: &StepInputs) -> State {
         // The tyres in their own function: there the compiler keeps the
@@ -1093,7 +1097,7 @@ impl Vehicle {
     ) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.rest_of_derivative_fast_avx2(x, u, wheels) };
         }
         self.rest_of_derivative_out_of_line::<M>(x, u, wheels)
@@ -1110,7 +1114,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn rest_of_derivative_fast_avx2(
         &self,
@@ -1247,7 +1251,7 @@ impl Vehicle {
     fn advance_steering<M: Math>(&mut self, dt_s: f64, driver_input: f64, aligning_nm: f64) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe {
                 advance_steering_fast_avx2(
                     &mut self.steering,
@@ -1663,7 +1667,7 @@ impl Vehicle {
     fn forces_at_state_with<M: Math>(&self, u: &StepInputs) -> Forces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.forces_at_state_fast_avx2(u) };
         }
         self.derivative_with::<M>(&self.x, u, self.tyres_now.at(u.road_wheel_angle_rad))
@@ -1671,7 +1675,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn forces_at_state_fast_avx2(&self, u: &StepInputs) -> Forces {
         let angle = u.road_wheel_angle_rad;
