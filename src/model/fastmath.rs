@@ -291,7 +291,7 @@ pub fn atan(x: f64) -> f64 {
     };
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * estrin12(&ATAN_P, z) + off_lo));
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
     r.copysign(x)
 }
 
@@ -299,8 +299,8 @@ pub fn atan(x: f64) -> f64 {
 #[inline(always)]
 fn sin_cos_kernel(r: f64) -> (f64, f64) {
     let z = r * r;
-    let s = r + r * z * estrin6(&SIN_S, z);
-    let c = 1.0 - 0.5 * z + z * z * estrin6(&COS_K, z);
+    let s = (r * z).mul_add(estrin6(&SIN_S, z), r);
+    let c = (z * z).mul_add(estrin6(&COS_K, z), 1.0 - 0.5 * z);
     (s, c)
 }
 
@@ -367,7 +367,7 @@ fn expm1_small_positive(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let expm1_r = r + r * r * estrin10(&EXP_X, r);
+    let expm1_r = (r * r).mul_add(estrin10(&EXP_X, r), r);
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     if k_int == 0 {
         return expm1_r;
@@ -382,7 +382,7 @@ fn exp_kernel(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let p = 1.0 + (r + r * r * estrin10(&EXP_X, r));
+    let p = 1.0 + (r * r).mul_add(estrin10(&EXP_X, r), r);
     // 2^k from the integer k in the low bits of `shifted`.
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     let scale = f64::from_bits(((k_int + 1023) as u64) << 52);
@@ -409,7 +409,7 @@ pub fn atan4(x: F64x4) -> F64x4 {
     );
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * estrin12(&ATAN_P, z) + off_lo));
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
     r.copysign(x)
 }
 
@@ -435,7 +435,7 @@ pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
     );
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * estrin12(&ATAN_P, z) + off_lo));
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
     r.copysign(y)
 }
 
@@ -451,8 +451,11 @@ pub fn sin4(x: F64x4) -> F64x4 {
     let k = shifted - rounder;
     let r = ((x - k * F64x4::splat(PIO2_1)) - k * F64x4::splat(PIO2_2)) - k * F64x4::splat(PIO2_3);
     let z = r * r;
-    let s = r + r * z * estrin6(&SIN_S, z);
-    let c = F64x4::splat(1.0) - F64x4::splat(0.5) * z + z * z * estrin6(&COS_K, z);
+    let s = (r * z).mul_add(estrin6(&SIN_S, z), r);
+    let c = (z * z).mul_add(
+        estrin6(&COS_K, z),
+        F64x4::splat(1.0) - F64x4::splat(0.5) * z,
+    );
     let q = shifted.to_bits();
     let v = Mask4::from_low_bit(q).select(c, s);
     // Quadrants 2 and 3 negate: bit 1 of q into the sign bit.
@@ -470,7 +473,7 @@ pub fn exp4(x: F64x4) -> F64x4 {
     let shifted = x * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
     let k = shifted - rounder;
     let r = (x - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let p = F64x4::splat(1.0) + (r + r * r * estrin10(&EXP_X, r));
+    let p = F64x4::splat(1.0) + (r * r).mul_add(estrin10(&EXP_X, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
