@@ -575,6 +575,9 @@ struct WheelForces {
     slip_angle_rad: [f64; 4],
     slip_ratio: [f64; 4],
     tyre: TyreForces4,
+    /// Sine and cosine of the road-wheel angle the front wheels were
+    /// steered by: the derivative resolves their forces with them.
+    sin_cos_steer: (f64, f64),
 }
 
 /// Geometry, static loads and tyre tables derived once from the parameters.
@@ -1297,6 +1300,7 @@ impl Vehicle {
         let d = &self.derived;
         let mut w = WheelForces {
             normal_load_n: d.normal_loads_n(&self.params, x),
+            sin_cos_steer: (sin_steer, cos_steer),
             ..WheelForces::default()
         };
         if M::REFERENCE {
@@ -1406,15 +1410,20 @@ impl Vehicle {
         }
 
         // --- Slip (eqs. 22-23) and tyre forces (eqs. 6-13) ----------------
-        let (sd, cd) = M::sin_cos(u.road_wheel_angle_rad);
         let mut fx_body = 0.0;
         // Lateral tyre force of each axle in body axes [front, rear], N.
         let mut fy_axle = [0.0; 2];
         let mut moments = YawMoments::default();
+        // Tyres given were evaluated at u's road-wheel angle with M's sine
+        // and cosine: theirs are the same bits.
         let wheels = match tyres {
             Some(w) => *w,
-            None => self.wheels::<M>(x, sd, cd),
+            None => {
+                let (sd, cd) = M::sin_cos(u.road_wheel_angle_rad);
+                self.wheels::<M>(x, sd, cd)
+            }
         };
+        let (sd, cd) = wheels.sin_cos_steer;
         f.normal_load_n = wheels.normal_load_n;
         f.slip_angle_rad = wheels.slip_angle_rad;
         f.slip_ratio = wheels.slip_ratio;
