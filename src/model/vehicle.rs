@@ -988,19 +988,27 @@ impl Vehicle {
     /// The derivative of `M` (without the forces behind it, which the RK4
     /// stages do not use), for [`Fast`] in its AVX2 copy when the CPU has
     /// AVX2 and the evaluation is [`Evaluation::Fast`].
-    fn eval_derivative<M: Math>(&self, x: &State, u: &StepInputs) -> State {
+    /// `steer_sin_cos` is M's sine and cosine of `u`'s road-wheel angle,
+    /// computed once per step.
+    fn eval_derivative<M: Math>(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        steer_sin_cos: (f64, f64),
+    ) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
             // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
-            return unsafe { self.derivative_fast_avx2(x, u) };
+            return unsafe { self.derivative_fast_avx2(x, u, steer_sin_cos) };
         }
-        self.derivative_out_of_line::<M>(x, u)
+        self.derivative_out_of_line::<M>(x, u, steer_sin_cos)
     }
 
-    /// The four tyres' forces at state `x` and road-wheel angle `steer_rad`,
+    /// The four tyres' forces at state `x`, the front wheels steered by the
+    /// road-wheel angle whose sine and cosine (by `M`) are `steer_sin_cos`,
     /// dispatched as [`Vehicle::eval_derivative`].
-    fn eval_tyres<M: Math>(&self, x: &State, steer_rad: f64) -> WheelForces {
-        self.eval_tyres_at::<M>(x, steer_rad, None)
+    fn eval_tyres<M: Math>(&self, x: &State, steer_sin_cos: (f64, f64)) -> WheelForces {
+        self.eval_tyres_at::<M>(x, steer_sin_cos, None)
     }
 
     /// [`Vehicle::eval_tyres`] with the load-dependent part of the fast
@@ -1008,15 +1016,14 @@ impl Vehicle {
     fn eval_tyres_at<M: Math>(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
         loads: Option<&TyreLoads4>,
     ) -> WheelForces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
             // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
-            return unsafe { self.tyres_fast_avx2(x, steer_rad, loads) };
+            return unsafe { self.tyres_fast_avx2(x, (s, c), loads) };
         }
-        let (s, c) = M::sin_cos(steer_rad);
         self.wheels_with::<M>(x, s, c, loads).0
     }
 
@@ -1024,14 +1031,13 @@ impl Vehicle {
     fn eval_tyres_and_loads<M: Math>(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
     ) -> (WheelForces, Option<TyreLoads4>) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
             // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
-            return unsafe { self.tyres_and_loads_fast_avx2(x, steer_rad) };
+            return unsafe { self.tyres_and_loads_fast_avx2(x, (s, c)) };
         }
-        let (s, c) = M::sin_cos(steer_rad);
         self.wheels_with::<M>(x, s, c, None)
     }
 
@@ -1041,10 +1047,9 @@ impl Vehicle {
     unsafe fn tyres_fast_avx2(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
         loads: Option<&TyreLoads4>,
     ) -> WheelForces {
-        let (s, c) = Fast::sin_cos(steer_rad);
         self.wheels_with::<Fast>(x, s, c, loads).0
     }
 
@@ -1054,39 +1059,53 @@ impl Vehicle {
     unsafe fn tyres_and_loads_fast_avx2(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
     ) -> (WheelForces, Option<TyreLoads4>) {
-        let (s, c) = Fast::sin_cos(steer_rad);
         self.wheels_with::<Fast>(x, s, c, None)
     }
 
     #[inline(never)]
-    fn derivative_out_of_line<M: Math>(&self, x: &State, u: &StepInputs) -> State {
-        self.derivative::<M>(x, u).0
+    fn derivative_out_of_line<M: Math>(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        (s, c): (f64, f64),
+    ) -> State {
+        let wheels = self.wheels::<M>(x, s, c);
+        self.derivative_with::<M>(x, u, Some(&wheels)).0
     }
 
-    /// [`Vehicle::derivative`] for [`Fast`] with 256-bit vectors: the four
+    /// [`Vehicle::derivative_with`] for [`Fast`] with 256-bit vectors: the four
     /// tyres' lanes fit one register.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
-    unsafe fn derivative_fast_avx2(&self, x: &State, u: &StepInputs) -> State {
+    unsafe fn derivative_fast_avx2(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        steer_sin_cos: (f64, f64),
+    ) -> State {
         // The tyres in their own function: there the compiler keeps the
         // four lanes in full-width registers, inlined into the scalar rest
         // it splits them into halves (a quarter more instructions).
-        let wheels = self.tyres_fast_avx2(x, u.road_wheel_angle_rad, None);
+        let wheels = self.tyres_fast_avx2(x, steer_sin_cos, None);
         self.derivative_with::<Fast>(x, u, Some(&wheels)).0
     }
 
     /// The first RK4 stage, at the state itself: the tyres' load-dependent
     /// part comes from the end of the last step when it is known there.
-    fn eval_derivative_at_state<M: Math>(&self, u: &StepInputs) -> State {
+    fn eval_derivative_at_state<M: Math>(
+        &self,
+        u: &StepInputs,
+        steer_sin_cos: (f64, f64),
+    ) -> State {
         match (&self.tyres_now.loads, self.tyres_now.valid) {
             (Some(loads), true) if !M::REFERENCE => {
-                let wheels = self.eval_tyres_at::<M>(&self.x, u.road_wheel_angle_rad, Some(loads));
+                let wheels = self.eval_tyres_at::<M>(&self.x, steer_sin_cos, Some(loads));
                 self.rest_of_derivative::<M>(&self.x, u, &wheels)
             }
-            _ => self.eval_derivative::<M>(&self.x, u),
+            _ => self.eval_derivative::<M>(&self.x, u, steer_sin_cos),
         }
     }
 
@@ -1145,7 +1164,7 @@ impl Vehicle {
         let f0 = match self.tyres_now.at(start.road_wheel_angle_rad) {
             Some(w) => w,
             None => {
-                evaluated = self.eval_tyres::<M>(&self.x, start.road_wheel_angle_rad);
+                evaluated = self.eval_tyres::<M>(&self.x, M::sin_cos(start.road_wheel_angle_rad));
                 &evaluated
             }
         };
@@ -1179,11 +1198,13 @@ impl Vehicle {
             ..start
         };
 
+        // The road-wheel angle is held over the step: one sine and cosine.
+        let sc = M::sin_cos(u.road_wheel_angle_rad);
         let x0 = self.x;
-        let k1 = self.eval_derivative_at_state::<M>(&u);
-        let k2 = self.eval_derivative::<M>(&(x0 + k1 * (0.5 * dt_s)), &u);
-        let k3 = self.eval_derivative::<M>(&(x0 + k2 * (0.5 * dt_s)), &u);
-        let k4 = self.eval_derivative::<M>(&(x0 + k3 * dt_s), &u);
+        let k1 = self.eval_derivative_at_state::<M>(&u, sc);
+        let k2 = self.eval_derivative::<M>(&(x0 + k1 * (0.5 * dt_s)), &u, sc);
+        let k3 = self.eval_derivative::<M>(&(x0 + k2 * (0.5 * dt_s)), &u, sc);
+        let k4 = self.eval_derivative::<M>(&(x0 + k3 * dt_s), &u, sc);
         let x1 = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0);
 
         let steering_ok = all_finite(&self.steering.state());
@@ -1230,8 +1251,9 @@ impl Vehicle {
         self.last_recoil_force_n = u.recoil_force_n;
         self.last_inputs = *inputs;
         self.time_s += dt_s;
-        let angle = self.road_wheel_angle_rad(inputs);
-        let (wheels, loads) = self.eval_tyres_and_loads::<M>(&self.x, angle);
+        // The steering has not moved since u's angle was taken.
+        let angle = u.road_wheel_angle_rad;
+        let (wheels, loads) = self.eval_tyres_and_loads::<M>(&self.x, sc);
         self.tyres_now = TyresAtState {
             valid: true,
             road_wheel_angle_bits: angle.to_bits(),
@@ -1351,14 +1373,9 @@ impl Vehicle {
         (w, Some(loads))
     }
 
-    /// The equations of motion: d(state)/dt and the forces behind it.
-    #[inline(always)]
-    fn derivative<M: Math>(&self, x: &State, u: &StepInputs) -> (State, Forces) {
-        self.derivative_with::<M>(x, u, None)
-    }
-
-    /// [`Vehicle::derivative`], with the tyres at `x` and the road-wheel
-    /// angle of `u` taken from `tyres` if given.
+    /// The equations of motion: d(state)/dt and the forces behind it, with
+    /// the tyres at `x` and the road-wheel angle of `u` taken from `tyres`
+    /// if given.
     #[inline(always)]
     fn derivative_with<M: Math>(
         &self,
@@ -1692,7 +1709,7 @@ impl Vehicle {
         let wheels = match self.tyres_now.at(angle) {
             Some(w) => w,
             None => {
-                evaluated = self.tyres_fast_avx2(&self.x, angle, None);
+                evaluated = self.tyres_fast_avx2(&self.x, Fast::sin_cos(angle), None);
                 &evaluated
             }
         };
