@@ -15,6 +15,8 @@
 //! [`Math`] selects the implementation at compile time, so that one formula
 //! serves the reference path ([`Libm`]) and the fast path ([`Fast`]).
 
+use std::ops::{Add, Mul};
+
 use crate::model::lanes::{F64x4, Mask4, U64x4};
 
 /// The elementary functions a formula needs.
@@ -177,13 +179,85 @@ const ROUNDER: f64 = 6755399441055744.0;
 /// Arguments of sin/cos beyond which the three-part reduction loses bits.
 const TRIG_FAST_LIMIT: f64 = 1.0e5;
 
-#[inline(always)]
-fn horner<const N: usize>(c: &[f64; N], x: f64) -> f64 {
-    let mut s = c[N - 1];
-    for k in (0..N - 1).rev() {
-        s = s * x + c[k];
+/// What the polynomial schemes below need: f64 and its four lanes.
+trait Ring: Copy + Add<Output = Self> + Mul<Output = Self> {
+    fn splat(v: f64) -> Self;
+    /// self * a + b rounded once.
+    fn mul_add(self, a: Self, b: Self) -> Self;
+}
+
+impl Ring for f64 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        v
     }
-    s
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        f64::mul_add(self, a, b)
+    }
+}
+
+impl Ring for F64x4 {
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        F64x4::splat(v)
+    }
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        F64x4::mul_add(self, a, b)
+    }
+}
+
+// The polynomials with coefficients `c` (constant term first) by Estrin's
+// scheme: adjacent terms paired with x, the pairs with x^2, then x^4 and
+// x^8. The chain of dependent operations is log2(N) multiply-adds long
+// where Horner's is N - 1: the kernels are bound by latency, not by the
+// few extra multiplications. Written out, so that nothing is left to the
+// optimiser's unrolling.
+
+#[inline(always)]
+fn estrin6<T: Ring>(c: &[f64; 6], x: T) -> T {
+    let k = c.map(T::splat);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let p0 = k[1].mul_add(x, k[0]);
+    let p1 = k[3].mul_add(x, k[2]);
+    let p2 = k[5].mul_add(x, k[4]);
+    p2.mul_add(x4, p1.mul_add(x2, p0))
+}
+
+#[inline(always)]
+fn estrin10<T: Ring>(c: &[f64; 10], x: T) -> T {
+    let k = c.map(T::splat);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p0 = k[1].mul_add(x, k[0]);
+    let p1 = k[3].mul_add(x, k[2]);
+    let p2 = k[5].mul_add(x, k[4]);
+    let p3 = k[7].mul_add(x, k[6]);
+    let p4 = k[9].mul_add(x, k[8]);
+    let q0 = p1.mul_add(x2, p0);
+    let q1 = p3.mul_add(x2, p2);
+    p4.mul_add(x8, q1.mul_add(x4, q0))
+}
+
+#[inline(always)]
+fn estrin12<T: Ring>(c: &[f64; 12], x: T) -> T {
+    let k = c.map(T::splat);
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let x8 = x4 * x4;
+    let p0 = k[1].mul_add(x, k[0]);
+    let p1 = k[3].mul_add(x, k[2]);
+    let p2 = k[5].mul_add(x, k[4]);
+    let p3 = k[7].mul_add(x, k[6]);
+    let p4 = k[9].mul_add(x, k[8]);
+    let p5 = k[11].mul_add(x, k[10]);
+    let q0 = p1.mul_add(x2, p0);
+    let q1 = p3.mul_add(x2, p2);
+    let q2 = p5.mul_add(x2, p4);
+    q2.mul_add(x8, q1.mul_add(x4, q0))
 }
 
 /// atan(x), |error| below 2 ulp; NaN for NaN, +-pi/2 at +-infinity.
@@ -217,7 +291,7 @@ pub fn atan(x: f64) -> f64 {
     };
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * horner(&ATAN_P, z) + off_lo));
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
     r.copysign(x)
 }
 
@@ -225,8 +299,8 @@ pub fn atan(x: f64) -> f64 {
 #[inline(always)]
 fn sin_cos_kernel(r: f64) -> (f64, f64) {
     let z = r * r;
-    let s = r + r * z * horner(&SIN_S, z);
-    let c = 1.0 - 0.5 * z + z * z * horner(&COS_K, z);
+    let s = (r * z).mul_add(estrin6(&SIN_S, z), r);
+    let c = (z * z).mul_add(estrin6(&COS_K, z), 1.0 - 0.5 * z);
     (s, c)
 }
 
@@ -293,7 +367,7 @@ fn expm1_small_positive(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let expm1_r = r + r * r * horner(&EXP_X, r);
+    let expm1_r = (r * r).mul_add(estrin10(&EXP_X, r), r);
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     if k_int == 0 {
         return expm1_r;
@@ -308,7 +382,7 @@ fn exp_kernel(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let p = 1.0 + (r + r * r * horner(&EXP_X, r));
+    let p = 1.0 + (r * r).mul_add(estrin10(&EXP_X, r), r);
     // 2^k from the integer k in the low bits of `shifted`.
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     let scale = f64::from_bits(((k_int + 1023) as u64) << 52);
@@ -335,8 +409,34 @@ pub fn atan4(x: F64x4) -> F64x4 {
     );
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * z.horner(&ATAN_P) + off_lo));
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
     r.copysign(x)
+}
+
+/// atan(y / x) of four lanes for x > 0, from y and x with the one division
+/// of the argument reduction: t = y / x, (y - x) / (y + x) or -x / y in
+/// place of the reduction of the quotient, which would divide twice in
+/// series. Within 2 ulp of atan2(y, x), as [`atan`].
+#[inline(always)]
+pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
+    let ay = y.abs();
+    let big = ay.gt(F64x4::splat(TAN_3PI_8) * x);
+    let mid = ay.gt(F64x4::splat(TAN_PI_8) * x);
+    let num = big.select(-x, mid.select(ay - x, ay));
+    let den = big.select(ay, mid.select(ay + x, x));
+    let zero = F64x4::splat(0.0);
+    let off_hi = big.select(
+        F64x4::splat(PI_2_HI),
+        mid.select(F64x4::splat(PI_4_HI), zero),
+    );
+    let off_lo = big.select(
+        F64x4::splat(PI_2_LO),
+        mid.select(F64x4::splat(PI_4_LO), zero),
+    );
+    let t = num / den;
+    let z = t * t;
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
+    r.copysign(y)
 }
 
 /// [`sin`] of four lanes, lane by lane the same bits: the kernel for all
@@ -351,8 +451,11 @@ pub fn sin4(x: F64x4) -> F64x4 {
     let k = shifted - rounder;
     let r = ((x - k * F64x4::splat(PIO2_1)) - k * F64x4::splat(PIO2_2)) - k * F64x4::splat(PIO2_3);
     let z = r * r;
-    let s = r + r * z * z.horner(&SIN_S);
-    let c = F64x4::splat(1.0) - F64x4::splat(0.5) * z + z * z * z.horner(&COS_K);
+    let s = (r * z).mul_add(estrin6(&SIN_S, z), r);
+    let c = (z * z).mul_add(
+        estrin6(&COS_K, z),
+        F64x4::splat(1.0) - F64x4::splat(0.5) * z,
+    );
     let q = shifted.to_bits();
     let v = Mask4::from_low_bit(q).select(c, s);
     // Quadrants 2 and 3 negate: bit 1 of q into the sign bit.
@@ -370,7 +473,7 @@ pub fn exp4(x: F64x4) -> F64x4 {
     let shifted = x * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
     let k = shifted - rounder;
     let r = (x - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let p = F64x4::splat(1.0) + (r + r * r * r.horner(&EXP_X));
+    let p = F64x4::splat(1.0) + (r * r).mul_add(estrin10(&EXP_X, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
@@ -488,6 +591,30 @@ mod tests {
     }
 
     #[test]
+    fn atan_of_a_ratio_is_within_two_ulp_of_atan2() {
+        // Every reduction branch, both signs, and x across the magnitudes
+        // of the slip denominators and peak-slip reciprocals.
+        let mut w: f64 = 0.0;
+        let n = 200_000;
+        for x in [1e-3, 0.07, 1.0, 3.0, 41.0, 1e4] {
+            for i in 0..n {
+                let q = 1e-6 * (1e8f64).powf(i as f64 / n as f64);
+                let y = F64x4([q * x, -q * x, 0.5 * q * x, -2.0 * q * x]);
+                let a = atan_ratio4(y, F64x4::splat(x));
+                for k in 0..4 {
+                    w = w.max(ulps(a.0[k], y.0[k].atan2(x)));
+                }
+            }
+        }
+        assert!(w <= 2.0, "atan(y / x) error {w} ulp");
+        let a = atan_ratio4(F64x4([0.0, -0.0, 1e300, -1e300]), F64x4::splat(2.0));
+        assert_eq!(a.0[0].to_bits(), 0f64.to_bits());
+        assert_eq!(a.0[1].to_bits(), (-0f64).to_bits());
+        assert_eq!(a.0[2], std::f64::consts::FRAC_PI_2);
+        assert_eq!(a.0[3], -std::f64::consts::FRAC_PI_2);
+    }
+
+    #[test]
     fn tanh_is_within_three_ulp_and_saturates_exactly() {
         let mut w: f64 = 0.0;
         let n = 2_000_000;
@@ -533,141 +660,34 @@ mod tests {
     }
 }
 
-// ---- Kernels for serial dependency chains ----
-//
-// The kernels below are those above with their polynomials evaluated by
-// Estrin's scheme (pairs c_k + c_(k+1) x, combined with x^2, then x^4,
-// x^8): the same polynomials and reductions, differently rounded, with a
-// dependency chain of about log2(N) multiply-add pairs instead of N - 1.
-// They serve code whose time is set by the latency of one long chain
-// rather than by its instruction count (the steering's right-hand side,
-// nine times per 1 ms step on the step's serial path); the error bounds
-// are those of the Horner versions, tested below.
+// ---- Kernels for the steering's right-hand side ----
 
-/// The polynomial c[0] + c[1] x + ... + c[N-1] x^(N-1) by Estrin's scheme.
+/// atan(y / x) for x > 0 with the one division of the argument reduction,
+/// as a lane of [`atan_ratio4`] (lane by lane its bits): for the universal
+/// joint, whose atan2 is on the steering's serial chain. Within 2 ulp of
+/// atan2(y, x).
 #[inline(always)]
-fn estrin<const N: usize>(c: &[f64; N], x: f64) -> f64 {
-    let mut a = *c;
-    let mut n = N;
-    let mut p = x;
-    while n > 1 {
-        let half = n.div_ceil(2);
-        for i in 0..half {
-            a[i] = if 2 * i + 1 < n {
-                a[2 * i] + a[2 * i + 1] * p
-            } else {
-                a[2 * i]
-            };
-        }
-        n = half;
-        p = p * p;
-    }
-    a[0]
-}
-
-/// [`estrin`] of four lanes, lane by lane the same bits.
-#[inline(always)]
-fn estrin4<const N: usize>(c: &[f64; N], x: F64x4) -> F64x4 {
-    let mut a = c.map(F64x4::splat);
-    let mut n = N;
-    let mut p = x;
-    while n > 1 {
-        let half = n.div_ceil(2);
-        for i in 0..half {
-            a[i] = if 2 * i + 1 < n {
-                a[2 * i] + a[2 * i + 1] * p
-            } else {
-                a[2 * i]
-            };
-        }
-        n = half;
-        p = p * p;
-    }
-    a[0]
-}
-
-/// [`atan`] with Estrin's scheme, |error| below 2 ulp; for |x| <=
-/// tan(pi/8) without the reduction's division (its divisor is 1 there).
-#[inline(always)]
-pub fn atan_estrin(x: f64) -> f64 {
-    let ax = x.abs();
-    if ax <= TAN_PI_8 {
-        let z = ax * ax;
-        return (ax + ax * z * estrin(&ATAN_P, z)).copysign(x);
-    }
-    let big = ax > TAN_3PI_8;
+pub fn atan_ratio(y: f64, x: f64) -> f64 {
+    let ay = y.abs();
+    let big = ay > TAN_3PI_8 * x;
+    let mid = ay > TAN_PI_8 * x;
     let (num, den, off_hi, off_lo) = if big {
-        (-1.0, ax, PI_2_HI, PI_2_LO)
+        (-x, ay, PI_2_HI, PI_2_LO)
+    } else if mid {
+        (ay - x, ay + x, PI_4_HI, PI_4_LO)
     } else {
-        (ax - 1.0, ax + 1.0, PI_4_HI, PI_4_LO)
+        (ay, x, 0.0, 0.0)
     };
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z * estrin(&ATAN_P, z) + off_lo));
-    r.copysign(x)
+    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
+    r.copysign(y)
 }
 
-/// atan2(y, x) as [`Fast::atan2`] with [`atan_estrin`]: atan(y / x) in
-/// the right half-plane, libm's atan2 elsewhere.
+/// [`tanh`] of four lanes, lane by lane the same bits: the steering's four
+/// smooth signs in one evaluation.
 #[inline(always)]
-pub fn atan2_estrin(y: f64, x: f64) -> f64 {
-    if x > 0.0 {
-        atan_estrin(y / x)
-    } else {
-        y.atan2(x)
-    }
-}
-
-/// [`sin_cos`] with Estrin's scheme, each within 2 ulp for |x| < 1e5
-/// (libm beyond).
-#[inline(always)]
-pub fn sin_cos_estrin(x: f64) -> (f64, f64) {
-    if x.is_nan() || x.abs() >= TRIG_FAST_LIMIT {
-        return x.sin_cos();
-    }
-    let (q, r) = quadrant(x);
-    let z = r * r;
-    let s = r + r * z * estrin(&SIN_S, z);
-    let c = 1.0 - 0.5 * z + z * z * estrin(&COS_K, z);
-    let (sin_abs, cos_abs) = if q & 1 == 0 { (s, c) } else { (c, s) };
-    let sin = if q & 2 == 0 { sin_abs } else { -sin_abs };
-    let cos = if (q + 1) & 2 == 0 { cos_abs } else { -cos_abs };
-    (sin, cos)
-}
-
-/// exp(x) - 1 for 0 <= x < 45 with Estrin's scheme. Without
-/// `expm1_small_positive`'s branch at k = 0, which gives the same bits
-/// (the scale is then exactly 1), so that the four-lane version matches.
-#[inline(always)]
-fn expm1_small_positive_estrin(x: f64) -> f64 {
-    let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
-    let k = shifted - ROUNDER;
-    let r = (x - k * LN2_HI) - k * LN2_LO;
-    let expm1_r = r + r * r * estrin(&EXP_X, r);
-    let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits());
-    let scale = f64::from_bits(k_int.wrapping_add(1023) << 52);
-    scale * expm1_r + (scale - 1.0)
-}
-
-/// [`tanh`] with Estrin's scheme: within 3 ulp of libm; +-1 exactly from
-/// |x| = 22 on.
-#[inline(always)]
-pub fn tanh_estrin(x: f64) -> f64 {
-    let ax = x.abs();
-    if ax.is_nan() {
-        return x;
-    }
-    if ax >= 22.0 {
-        return 1.0f64.copysign(x);
-    }
-    let e = expm1_small_positive_estrin(2.0 * ax);
-    (e / (e + 2.0)).copysign(x)
-}
-
-/// [`tanh_estrin`] of four lanes, lane by lane the same bits: one chain for
-/// four smooth signs.
-#[inline(always)]
-pub fn tanh4_estrin(x: F64x4) -> F64x4 {
+pub fn tanh4(x: F64x4) -> F64x4 {
     let ax = x.abs();
     let limit = F64x4::splat(22.0);
     let saturated = ax.ge(limit);
@@ -678,11 +698,13 @@ pub fn tanh4_estrin(x: F64x4) -> F64x4 {
     // NaN lanes are neither inside nor saturated: they return x.
     let inside = ax.lt(limit);
     let a = F64x4::splat(2.0) * inside.select(ax, F64x4::splat(0.0));
+    // expm1_small_positive without its branch at k = 0, where the scale
+    // is exactly 1 and the general formula gives the same bits.
     let rounder = F64x4::splat(ROUNDER);
     let shifted = a * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
     let k = shifted - rounder;
     let r = (a - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let expm1_r = r + r * r * estrin4(&EXP_X, r);
+    let expm1_r = (r * r).mul_add(estrin10(&EXP_X, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
@@ -693,145 +715,52 @@ pub fn tanh4_estrin(x: F64x4) -> F64x4 {
 }
 
 #[cfg(test)]
-mod chain_kernel_tests {
+mod steering_kernel_tests {
     use super::*;
 
-    fn ulps(a: f64, b: f64) -> f64 {
-        if a == b {
-            return 0.0;
-        }
-        let ulp = (b.abs() * f64::EPSILON).max(f64::MIN_POSITIVE);
-        (a - b).abs() / ulp
-    }
-
-    /// Largest error in ulp of `f` against `reference` over a geometric
-    /// sweep of [lo, hi] (both signs) and a uniform one of [0, hi].
-    fn worst(f: fn(f64) -> f64, reference: fn(f64) -> f64, lo: f64, hi: f64, n: usize) -> f64 {
-        let ratio = (hi / lo).powf(1.0 / n as f64);
-        let mut x = lo;
-        let mut w: f64 = 0.0;
-        for i in 0..n {
-            for v in [x, -x, hi * i as f64 / n as f64] {
-                w = w.max(ulps(f(v), reference(v)));
-            }
-            x *= ratio;
-        }
-        w
-    }
-
-    #[test]
-    fn estrin_is_the_polynomial() {
-        // Small integers: every operation exact, so both schemes give the
-        // exact value.
-        let c = [1.0, -2.0, 3.0, 0.5, -1.0, 2.0, 4.0];
-        for x in [-2.0, -1.0, -0.5, 0.0, 0.5, 1.0, 3.0] {
-            assert_eq!(estrin(&c, x), horner(&c, x), "x = {x}");
-        }
-        assert_eq!(estrin(&[7.0], 3.0), 7.0);
-        assert_eq!(estrin(&[1.0, 1.0], 3.0), 4.0);
-    }
+    /// Arguments with the edge cases: signed zeros, subnormals, the
+    /// saturation at +-22 and either side of it, infinities, NaN.
+    const EDGES: [f64; 25] = [
+        f64::NAN,
+        f64::NEG_INFINITY,
+        -1e300,
+        -22.0,
+        -21.999999999999996,
+        -3.7,
+        -0.5,
+        -1e-9,
+        -5e-324,
+        -0.0,
+        0.0,
+        5e-324,
+        2.2250738585072014e-308,
+        1e-300,
+        1e-9,
+        0.3,
+        0.34657359027997264,
+        1.0,
+        2.9,
+        19.5,
+        21.999999999999996,
+        22.0,
+        40.0,
+        f64::INFINITY,
+        -f64::NAN,
+    ];
 
     #[test]
-    fn atan_estrin_is_within_two_ulp_everywhere() {
-        assert!(worst(atan_estrin, f64::atan, 1e-300, 1e300, 2_000_000) <= 2.0);
-        assert!(worst(atan_estrin, f64::atan, 1e-3, 10.0, 2_000_000) <= 2.0);
-        assert_eq!(atan_estrin(0.0).to_bits(), 0.0f64.to_bits());
-        assert_eq!(atan_estrin(-0.0).to_bits(), (-0.0f64).to_bits());
-        assert_eq!(atan_estrin(f64::INFINITY), std::f64::consts::FRAC_PI_2);
-        assert_eq!(atan_estrin(f64::NEG_INFINITY), -std::f64::consts::FRAC_PI_2);
-        assert!(atan_estrin(f64::NAN).is_nan());
-        let mut w: f64 = 0.0;
-        for i in 0..2000 {
-            let a = std::f64::consts::PI * (i as f64 / 1000.0 - 1.0);
-            for r in [1e-3, 1.0, 7.0] {
-                let (y, x) = (r * a.sin(), r * a.cos());
-                w = w.max(ulps(atan2_estrin(y, x), y.atan2(x)));
-            }
-        }
-        assert!(w <= 3.0, "atan2 error {w} ulp");
-    }
-
-    #[test]
-    fn sin_cos_estrin_is_within_two_ulp_of_libm() {
-        let mut w: f64 = 0.0;
-        let n = 2_000_000;
-        for i in 0..=n {
-            let x = -50.0 + 100.0 * i as f64 / n as f64;
-            let (s, c) = sin_cos_estrin(x);
-            let (rs, rc) = x.sin_cos();
-            // Near the zeros the ulp of the result shrinks: measured
-            // against max(|value|, 2^-30), as for `sin_cos`.
-            let scale = |v: f64| v.abs().max(1.0 / (1u64 << 30) as f64) * f64::EPSILON;
-            w = w
-                .max((s - rs).abs() / scale(rs))
-                .max((c - rc).abs() / scale(rc));
-        }
-        assert!(w <= 2.0, "sin/cos error {w} ulp");
-        let sin_of = |x: f64| sin_cos_estrin(x).0;
-        assert!(worst(sin_of, f64::sin, 1e-300, 0.7, 1_000_000) <= 2.0);
-        assert_eq!(sin_cos_estrin(1e6), 1e6f64.sin_cos());
-        assert!(sin_cos_estrin(f64::NAN).0.is_nan());
-        assert!(sin_cos_estrin(f64::INFINITY).1.is_nan());
-    }
-
-    #[test]
-    fn tanh_estrin_is_within_three_ulp_and_saturates_exactly() {
-        let mut w: f64 = 0.0;
-        let n = 2_000_000;
-        for i in 0..=n {
-            let x = -25.0 + 50.0 * i as f64 / n as f64;
-            w = w.max(ulps(tanh_estrin(x), x.tanh()));
-        }
-        assert!(w <= 3.0, "tanh error {w} ulp");
-        assert!(worst(tanh_estrin, f64::tanh, 1e-300, 30.0, 1_000_000) <= 3.0);
-        assert_eq!(tanh_estrin(0.0).to_bits(), 0.0f64.to_bits());
-        assert_eq!(tanh_estrin(-0.0).to_bits(), (-0.0f64).to_bits());
-        assert_eq!(tanh_estrin(22.0), 1.0);
-        assert_eq!(tanh_estrin(-22.0), -1.0);
-        assert_eq!(tanh_estrin(f64::INFINITY), 1.0);
-        assert!(tanh_estrin(f64::NAN).is_nan());
-    }
-
-    #[test]
-    fn tanh4_estrin_gives_the_scalar_bits() {
-        let xs = [
-            f64::NAN,
-            -f64::INFINITY,
-            -1e300,
-            -22.0,
-            -21.999999999999996,
-            -3.7,
-            -0.5,
-            -1e-9,
-            -5e-324,
-            -0.0,
-            0.0,
-            5e-324,
-            2.2250738585072014e-308,
-            1e-300,
-            1e-9,
-            0.3,
-            0.34657359027997264,
-            1.0,
-            2.9,
-            19.5,
-            21.999999999999996,
-            22.0,
-            40.0,
-            f64::INFINITY,
-            -f64::NAN,
-        ];
+    fn tanh4_gives_the_scalar_bits() {
         let check = |v: F64x4| {
-            let t = tanh4_estrin(v);
+            let t = tanh4(v);
             for i in 0..4 {
-                let s = tanh_estrin(v.0[i]);
+                let s = tanh(v.0[i]);
                 assert_eq!(t.0[i].to_bits(), s.to_bits(), "tanh({})", v.0[i]);
             }
         };
-        for w in xs.windows(4) {
+        for w in EDGES.windows(4) {
             check(F64x4([w[0], w[1], w[2], w[3]]));
         }
-        // All four saturated (the early return) and mixed with NaN.
+        // All four saturated (the early return), and mixed with NaN.
         check(F64x4([22.0, -30.0, f64::INFINITY, -1e300]));
         check(F64x4([22.0, f64::NAN, 30.0, -22.0]));
         let mut x = -25.0;
@@ -839,5 +768,36 @@ mod chain_kernel_tests {
             check(F64x4([x, x + 1e-3, -x * 0.37, x * 3.1e-5]));
             x += 0.0137;
         }
+    }
+
+    #[test]
+    fn atan_ratio_is_a_lane_of_atan_ratio4_and_within_two_ulp() {
+        let ulps = |a: f64, b: f64| {
+            if a == b {
+                return 0.0;
+            }
+            (a - b).abs() / (b.abs() * f64::EPSILON).max(f64::MIN_POSITIVE)
+        };
+        let mut w: f64 = 0.0;
+        for i in 0..20_000 {
+            // Angles over the right half-plane, radii from 1e-3 to 7.
+            let a = std::f64::consts::PI * (i as f64 / 20_000.0 - 0.5) * 0.9999;
+            for r in [1e-3, 1.0, 7.0] {
+                let (y, x) = (r * a.sin(), r * a.cos());
+                let v = atan_ratio(y, x);
+                let lanes = atan_ratio4(F64x4([y, -y, y * 0.5, 0.0]), F64x4::splat(x));
+                assert_eq!(v.to_bits(), lanes.0[0].to_bits(), "({y}, {x})");
+                assert_eq!(atan_ratio(-y, x).to_bits(), lanes.0[1].to_bits());
+                assert_eq!(atan_ratio(y * 0.5, x).to_bits(), lanes.0[2].to_bits());
+                w = w.max(ulps(v, y.atan2(x)));
+            }
+        }
+        assert!(w <= 2.0, "atan_ratio error {w} ulp");
+        for y in EDGES {
+            let lanes = atan_ratio4(F64x4([y, y, y, y]), F64x4::splat(1.0));
+            assert_eq!(atan_ratio(y, 1.0).to_bits(), lanes.0[0].to_bits(), "{y}");
+        }
+        assert_eq!(atan_ratio(0.0, 1.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(atan_ratio(-0.0, 1.0).to_bits(), (-0.0f64).to_bits());
     }
 }

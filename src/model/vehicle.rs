@@ -7,6 +7,7 @@ use crate::model::fastmath::{Fast, Libm, Math};
 use crate::model::gun::{turret_drive_torque_nm, Ammunition, FiringState, GunParams};
 use crate::model::handling::HandlingParams;
 use crate::model::kingpin::{KingpinGeometry, KingpinParams};
+use crate::model::lanes::Mask4;
 use crate::model::params::{
     check_specs, param_struct, Expected, ParamError, ParamSpec, Range, Unit,
 };
@@ -64,9 +65,10 @@ pub enum Evaluation {
     /// tyre evaluation: the model as first written, for accuracy checks.
     Reference,
     /// [`Evaluation::Fast`] compiled for the x86-64 baseline only (SSE2),
-    /// never the AVX2 copy that `Fast` runs where the CPU has AVX2: the two
-    /// give the same bits (no fused multiply-add in either), which
-    /// tests/paper_accuracy.rs checks through this variant.
+    /// never the AVX2 and FMA copy that `Fast` runs where the CPU has both:
+    /// the two give the same bits (the kernels' polynomials use fused
+    /// multiply-adds in both, libm's correctly rounded `fma` here, so this
+    /// variant is slower), which tests/paper_accuracy.rs checks through it.
     FastBaseline,
 }
 
@@ -573,6 +575,9 @@ struct WheelForces {
     slip_angle_rad: [f64; 4],
     slip_ratio: [f64; 4],
     tyre: TyreForces4,
+    /// Sine and cosine of the road-wheel angle the front wheels were
+    /// steered by: the derivative resolves their forces with them.
+    sin_cos_steer: (f64, f64),
 }
 
 /// Geometry, static loads and tyre tables derived once from the parameters.
@@ -581,8 +586,9 @@ struct Derived {
     tyre: Tyre,
     kingpin: KingpinGeometry,
     steering: SteeringConstants,
-    /// Whether the derivative runs its AVX2 copy: [`Evaluation::Fast`] on
-    /// a CPU with AVX2.
+    /// Whether the derivative runs its AVX2 copy (compiled with FMA too, for
+    /// the kernels' fused multiply-adds): [`Evaluation::Fast`] on a CPU
+    /// with AVX2 and FMA.
     use_avx2: bool,
     total_mass_kg: f64,
     /// Hull yaw inertia without the turret, kg m^2.
@@ -608,6 +614,64 @@ struct Derived {
     tip_over_roll_rad: f64,
     tip_over_pitch_forward_rad: f64,
     tip_over_pitch_backward_rad: f64,
+    /// Reciprocals of the constant masses, inertias, lengths and
+    /// determinants the derivative divides by: on the RK4 stages' chain a
+    /// product takes 3-4 cycles where a division takes 13.
+    inv: Reciprocals,
+}
+
+/// 1 / the constants of [`Vehicle::derivative_with`]'s divisions.
+#[derive(Clone, Copy, Debug)]
+struct Reciprocals {
+    /// 1 / hull yaw inertia, 1/(kg m^2).
+    hull_yaw_inertia_1_kg_m2: f64,
+    /// 1 / turret inertia, 1/(kg m^2).
+    turret_inertia_1_kg_m2: f64,
+    /// 1 / track width, 1/m.
+    track_1_m: f64,
+    /// 1 / (2 wheelbase), 1/m.
+    two_wheelbase_1_m: f64,
+    /// 1 / wheel (unsprung corner) mass, 1/kg.
+    wheel_mass_1_kg: f64,
+    /// 1 / sprung mass, 1/kg.
+    sprung_mass_1_kg: f64,
+    /// 1 / wheel spin inertia, 1/(kg m^2).
+    wheel_inertia_1_kg_m2: f64,
+    /// sum over the axles of (h - h_rc) 2 m_u, kg m: the roll equation's
+    /// coupling to the axles' lateral acceleration.
+    roll_link_inertia_kg_m: f64,
+    /// 1 / the determinant of the lateral-roll system, 1/(kg^2 m^2).
+    lateral_det_1_kg2_m2: f64,
+    /// 1 / the determinant of the longitudinal-pitch system, 1/(kg^2 m^2).
+    longitudinal_det_1_kg2_m2: f64,
+}
+
+impl Reciprocals {
+    fn new(p: &VehicleParams, total_mass_kg: f64, hull_yaw_inertia_kg_m2: f64) -> Self {
+        let r = &p.ride;
+        let (m, ms, h) = (total_mass_kg, r.sprung_mass_kg, r.cg_height_m);
+        let unsprung_axle = 2.0 * r.wheel_mass_kg;
+        let roll_arm = r.roll_arm_m();
+        let roll_link_inertia_kg_m = r
+            .roll_centre_heights_m()
+            .iter()
+            .map(|hrc| (h - hrc) * unsprung_axle)
+            .sum::<f64>();
+        let lateral_det = m * r.roll_inertia_kg_m2 + ms * roll_arm * roll_link_inertia_kg_m;
+        let longitudinal_det = m * r.pitch_inertia_kg_m2 + ms * h * h * (2.0 * unsprung_axle);
+        Self {
+            hull_yaw_inertia_1_kg_m2: 1.0 / hull_yaw_inertia_kg_m2,
+            turret_inertia_1_kg_m2: 1.0 / p.gun.turret_inertia_kg_m2,
+            track_1_m: 1.0 / r.track_width_m,
+            two_wheelbase_1_m: 1.0 / (2.0 * r.wheelbase_m()),
+            wheel_mass_1_kg: 1.0 / r.wheel_mass_kg,
+            sprung_mass_1_kg: 1.0 / ms,
+            wheel_inertia_1_kg_m2: 1.0 / p.handling.wheel_inertia_kg_m2,
+            roll_link_inertia_kg_m,
+            lateral_det_1_kg2_m2: 1.0 / lateral_det,
+            longitudinal_det_1_kg2_m2: 1.0 / longitudinal_det,
+        }
+    }
 }
 
 impl Derived {
@@ -650,13 +714,15 @@ impl Derived {
         let cg_height_m = (r.sprung_mass_kg * r.cg_height_m
             + 4.0 * r.wheel_mass_kg * h.tyre_radius_m)
             / total_mass_kg;
+        let hull_yaw_inertia_kg_m2 = h.yaw_inertia_kg_m2 - p.gun.turret_inertia_kg_m2;
         Self {
+            inv: Reciprocals::new(p, total_mass_kg, hull_yaw_inertia_kg_m2),
             tyre: Tyre::new(&p.tyre),
             kingpin: KingpinGeometry::new(&p.kingpin, h.tyre_radius_m),
             steering: SteeringConstants::new(&p.steering),
             use_avx2: p.sim.evaluation == Evaluation::Fast && cpu_has_avx2(),
             total_mass_kg,
-            hull_yaw_inertia_kg_m2: h.yaw_inertia_kg_m2 - p.gun.turret_inertia_kg_m2,
+            hull_yaw_inertia_kg_m2,
             wheel_x_m,
             wheel_y_m,
             static_spring_n,
@@ -673,7 +739,7 @@ impl Derived {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 #[inline(never)]
 unsafe fn advance_steering_fast_avx2(
     steering: &mut Steering,
@@ -686,9 +752,11 @@ unsafe fn advance_steering_fast_avx2(
     steering.advance_prepared::<Fast>(p, c, dt_s, driver_input, aligning_nm);
 }
 
+/// AVX2 and FMA, the features of the fast copies.
 fn cpu_has_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2");
+    return std::arch::is_x86_feature_detected!("avx2")
+        && std::arch::is_x86_feature_detected!("fma");
     #[cfg(not(target_arch = "x86_64"))]
     false
 }
@@ -900,7 +968,7 @@ impl Vehicle {
         match self.params.sim.evaluation {
             #[cfg(target_arch = "x86_64")]
             Evaluation::Fast if self.derived.use_avx2 => {
-                // SAFETY: use_avx2 is set only when the CPU has AVX2.
+                // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
                 unsafe { self.step_fast_avx2(dt_s, inputs) }
             }
             Evaluation::Fast | Evaluation::FastBaseline => self.step_with::<Fast>(dt_s, inputs),
@@ -911,7 +979,7 @@ impl Vehicle {
     /// [`Vehicle::step_with`] for [`Fast`] in an AVX2 copy, as the
     /// derivative: the state arithmetic of RK4 in 256-bit vectors.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn step_fast_avx2(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
         self.step_with::<Fast>(dt_s, inputs)
@@ -920,19 +988,27 @@ impl Vehicle {
     /// The derivative of `M` (without the forces behind it, which the RK4
     /// stages do not use), for [`Fast`] in its AVX2 copy when the CPU has
     /// AVX2 and the evaluation is [`Evaluation::Fast`].
-    fn eval_derivative<M: Math>(&self, x: &State, u: &StepInputs) -> State {
+    /// `steer_sin_cos` is M's sine and cosine of `u`'s road-wheel angle,
+    /// computed once per step.
+    fn eval_derivative<M: Math>(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        steer_sin_cos: (f64, f64),
+    ) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
-            return unsafe { self.derivative_fast_avx2(x, u) };
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            return unsafe { self.derivative_fast_avx2(x, u, steer_sin_cos) };
         }
-        self.derivative_out_of_line::<M>(x, u)
+        self.derivative_out_of_line::<M>(x, u, steer_sin_cos)
     }
 
-    /// The four tyres' forces at state `x` and road-wheel angle `steer_rad`,
+    /// The four tyres' forces at state `x`, the front wheels steered by the
+    /// road-wheel angle whose sine and cosine (by `M`) are `steer_sin_cos`,
     /// dispatched as [`Vehicle::eval_derivative`].
-    fn eval_tyres<M: Math>(&self, x: &State, steer_rad: f64) -> WheelForces {
-        self.eval_tyres_at::<M>(x, steer_rad, None)
+    fn eval_tyres<M: Math>(&self, x: &State, steer_sin_cos: (f64, f64)) -> WheelForces {
+        self.eval_tyres_at::<M>(x, steer_sin_cos, None)
     }
 
     /// [`Vehicle::eval_tyres`] with the load-dependent part of the fast
@@ -940,15 +1016,14 @@ impl Vehicle {
     fn eval_tyres_at<M: Math>(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
         loads: Option<&TyreLoads4>,
     ) -> WheelForces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
-            return unsafe { self.tyres_fast_avx2(x, steer_rad, loads) };
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            return unsafe { self.tyres_fast_avx2(x, (s, c), loads) };
         }
-        let (s, c) = M::sin_cos(steer_rad);
         self.wheels_with::<M>(x, s, c, loads).0
     }
 
@@ -956,69 +1031,81 @@ impl Vehicle {
     fn eval_tyres_and_loads<M: Math>(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
     ) -> (WheelForces, Option<TyreLoads4>) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
-            return unsafe { self.tyres_and_loads_fast_avx2(x, steer_rad) };
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            return unsafe { self.tyres_and_loads_fast_avx2(x, (s, c)) };
         }
-        let (s, c) = M::sin_cos(steer_rad);
         self.wheels_with::<M>(x, s, c, None)
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn tyres_fast_avx2(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
         loads: Option<&TyreLoads4>,
     ) -> WheelForces {
-        let (s, c) = Fast::sin_cos(steer_rad);
         self.wheels_with::<Fast>(x, s, c, loads).0
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn tyres_and_loads_fast_avx2(
         &self,
         x: &State,
-        steer_rad: f64,
+        (s, c): (f64, f64),
     ) -> (WheelForces, Option<TyreLoads4>) {
-        let (s, c) = Fast::sin_cos(steer_rad);
         self.wheels_with::<Fast>(x, s, c, None)
     }
 
     #[inline(never)]
-    fn derivative_out_of_line<M: Math>(&self, x: &State, u: &StepInputs) -> State {
-        self.derivative::<M>(x, u).0
+    fn derivative_out_of_line<M: Math>(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        (s, c): (f64, f64),
+    ) -> State {
+        let wheels = self.wheels::<M>(x, s, c);
+        self.derivative_with::<M>(x, u, Some(&wheels)).0
     }
 
-    /// [`Vehicle::derivative`] for [`Fast`] with 256-bit vectors: the four
+    /// [`Vehicle::derivative_with`] for [`Fast`] with 256-bit vectors: the four
     /// tyres' lanes fit one register.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
-    unsafe fn derivative_fast_avx2(&self, x: &State, u: &StepInputs) -> State {
+    unsafe fn derivative_fast_avx2(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        steer_sin_cos: (f64, f64),
+    ) -> State {
         // The tyres in their own function: there the compiler keeps the
         // four lanes in full-width registers, inlined into the scalar rest
         // it splits them into halves (a quarter more instructions).
-        let wheels = self.tyres_fast_avx2(x, u.road_wheel_angle_rad, None);
+        let wheels = self.tyres_fast_avx2(x, steer_sin_cos, None);
         self.derivative_with::<Fast>(x, u, Some(&wheels)).0
     }
 
     /// The first RK4 stage, at the state itself: the tyres' load-dependent
     /// part comes from the end of the last step when it is known there.
-    fn eval_derivative_at_state<M: Math>(&self, u: &StepInputs) -> State {
+    fn eval_derivative_at_state<M: Math>(
+        &self,
+        u: &StepInputs,
+        steer_sin_cos: (f64, f64),
+    ) -> State {
         match (&self.tyres_now.loads, self.tyres_now.valid) {
             (Some(loads), true) if !M::REFERENCE => {
-                let wheels = self.eval_tyres_at::<M>(&self.x, u.road_wheel_angle_rad, Some(loads));
+                let wheels = self.eval_tyres_at::<M>(&self.x, steer_sin_cos, Some(loads));
                 self.rest_of_derivative::<M>(&self.x, u, &wheels)
             }
-            _ => self.eval_derivative::<M>(&self.x, u),
+            _ => self.eval_derivative::<M>(&self.x, u, steer_sin_cos),
         }
     }
 
@@ -1032,7 +1119,7 @@ impl Vehicle {
     ) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.rest_of_derivative_fast_avx2(x, u, wheels) };
         }
         self.rest_of_derivative_out_of_line::<M>(x, u, wheels)
@@ -1049,7 +1136,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn rest_of_derivative_fast_avx2(
         &self,
@@ -1077,7 +1164,7 @@ impl Vehicle {
         let f0 = match self.tyres_now.at(start.road_wheel_angle_rad) {
             Some(w) => w,
             None => {
-                evaluated = self.eval_tyres::<M>(&self.x, start.road_wheel_angle_rad);
+                evaluated = self.eval_tyres::<M>(&self.x, M::sin_cos(start.road_wheel_angle_rad));
                 &evaluated
             }
         };
@@ -1111,11 +1198,13 @@ impl Vehicle {
             ..start
         };
 
+        // The road-wheel angle is held over the step: one sine and cosine.
+        let sc = M::sin_cos(u.road_wheel_angle_rad);
         let x0 = self.x;
-        let k1 = self.eval_derivative_at_state::<M>(&u);
-        let k2 = self.eval_derivative::<M>(&(x0 + k1 * (0.5 * dt_s)), &u);
-        let k3 = self.eval_derivative::<M>(&(x0 + k2 * (0.5 * dt_s)), &u);
-        let k4 = self.eval_derivative::<M>(&(x0 + k3 * dt_s), &u);
+        let k1 = self.eval_derivative_at_state::<M>(&u, sc);
+        let k2 = self.eval_derivative::<M>(&(x0 + k1 * (0.5 * dt_s)), &u, sc);
+        let k3 = self.eval_derivative::<M>(&(x0 + k2 * (0.5 * dt_s)), &u, sc);
+        let k4 = self.eval_derivative::<M>(&(x0 + k3 * dt_s), &u, sc);
         let x1 = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0);
 
         let steering_ok = all_finite(&self.steering.state());
@@ -1162,8 +1251,9 @@ impl Vehicle {
         self.last_recoil_force_n = u.recoil_force_n;
         self.last_inputs = *inputs;
         self.time_s += dt_s;
-        let angle = self.road_wheel_angle_rad(inputs);
-        let (wheels, loads) = self.eval_tyres_and_loads::<M>(&self.x, angle);
+        // The steering has not moved since u's angle was taken.
+        let angle = u.road_wheel_angle_rad;
+        let (wheels, loads) = self.eval_tyres_and_loads::<M>(&self.x, sc);
         self.tyres_now = TyresAtState {
             valid: true,
             road_wheel_angle_bits: angle.to_bits(),
@@ -1186,7 +1276,7 @@ impl Vehicle {
     fn advance_steering<M: Math>(&mut self, dt_s: f64, driver_input: f64, aligning_nm: f64) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe {
                 advance_steering_fast_avx2(
                     &mut self.steering,
@@ -1232,25 +1322,42 @@ impl Vehicle {
         let d = &self.derived;
         let mut w = WheelForces {
             normal_load_n: d.normal_loads_n(&self.params, x),
+            sin_cos_steer: (sin_steer, cos_steer),
             ..WheelForces::default()
         };
-        for i in 0..4 {
-            let (vcx, vcy) = slip::wheel_centre_velocity(
+        if M::REFERENCE {
+            for i in 0..4 {
+                let (vcx, vcy) = slip::wheel_centre_velocity(
+                    x[idx::VX],
+                    x[idx::VY],
+                    x[idx::YAW_RATE],
+                    d.wheel_x_m[i],
+                    d.wheel_y_m[i],
+                );
+                // Rear wheels are not steered: their frame is the body's.
+                let (vwx, vwy) = if i < 2 {
+                    slip::rotate_to_wheel_frame(vcx, vcy, sin_steer, cos_steer)
+                } else {
+                    (vcx, vcy)
+                };
+                w.slip_angle_rad[i] = slip::slip_angle_with::<M>(vwx, vwy);
+                w.slip_ratio[i] =
+                    slip::slip_ratio(vwx, x[idx::OMEGA + i], self.params.handling.tyre_radius_m);
+            }
+        } else {
+            // The front wheels are steered, the rear ones keep the body's frame.
+            (w.slip_angle_rad, w.slip_ratio) = slip::slips4(
                 x[idx::VX],
                 x[idx::VY],
                 x[idx::YAW_RATE],
-                d.wheel_x_m[i],
-                d.wheel_y_m[i],
+                &d.wheel_x_m,
+                &d.wheel_y_m,
+                Mask4([u64::MAX, u64::MAX, 0, 0]),
+                sin_steer,
+                cos_steer,
+                &std::array::from_fn(|i| x[idx::OMEGA + i]),
+                self.params.handling.tyre_radius_m,
             );
-            // Rear wheels are not steered: their frame is the body's.
-            let (vwx, vwy) = if i < 2 {
-                slip::rotate_to_wheel_frame(vcx, vcy, sin_steer, cos_steer)
-            } else {
-                (vcx, vcy)
-            };
-            w.slip_angle_rad[i] = slip::slip_angle_with::<M>(vwx, vwy);
-            w.slip_ratio[i] =
-                slip::slip_ratio(vwx, x[idx::OMEGA + i], self.params.handling.tyre_radius_m);
         }
         if M::REFERENCE {
             w.tyre = d
@@ -1266,14 +1373,9 @@ impl Vehicle {
         (w, Some(loads))
     }
 
-    /// The equations of motion: d(state)/dt and the forces behind it.
-    #[inline(always)]
-    fn derivative<M: Math>(&self, x: &State, u: &StepInputs) -> (State, Forces) {
-        self.derivative_with::<M>(x, u, None)
-    }
-
-    /// [`Vehicle::derivative`], with the tyres at `x` and the road-wheel
-    /// angle of `u` taken from `tyres` if given.
+    /// The equations of motion: d(state)/dt and the forces behind it, with
+    /// the tyres at `x` and the road-wheel angle of `u` taken from `tyres`
+    /// if given.
     #[inline(always)]
     fn derivative_with<M: Math>(
         &self,
@@ -1316,23 +1418,29 @@ impl Vehicle {
             (0, 1, r.anti_roll_front_nm_rad),
             (2, 3, r.anti_roll_rear_nm_rad),
         ] {
-            let t = d.wheel_y_m[left] - d.wheel_y_m[right];
-            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) / t;
-            let bar_force = k_bar * (roll - axle_roll) / t;
+            // The wheels' lateral spacing is the track.
+            let inv_t = d.inv.track_1_m;
+            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) * inv_t;
+            let bar_force = k_bar * (roll - axle_roll) * inv_t;
             spring_n[left] -= bar_force;
             spring_n[right] += bar_force;
         }
 
         // --- Slip (eqs. 22-23) and tyre forces (eqs. 6-13) ----------------
-        let (sd, cd) = M::sin_cos(u.road_wheel_angle_rad);
         let mut fx_body = 0.0;
         // Lateral tyre force of each axle in body axes [front, rear], N.
         let mut fy_axle = [0.0; 2];
         let mut moments = YawMoments::default();
+        // Tyres given were evaluated at u's road-wheel angle with M's sine
+        // and cosine: theirs are the same bits.
         let wheels = match tyres {
             Some(w) => *w,
-            None => self.wheels::<M>(x, sd, cd),
+            None => {
+                let (sd, cd) = M::sin_cos(u.road_wheel_angle_rad);
+                self.wheels::<M>(x, sd, cd)
+            }
         };
+        let (sd, cd) = wheels.sin_cos_steer;
         f.normal_load_n = wheels.normal_load_n;
         f.slip_angle_rad = wheels.slip_angle_rad;
         f.slip_ratio = wheels.slip_ratio;
@@ -1377,7 +1485,7 @@ impl Vehicle {
             turret_drive_torque_nm(&p.gun, u.turret_bearing_rad - turret, x[idx::TURRET_RATE]);
         moments.recoil_nm = trunnion_x * recoil_y;
         moments.turret_reaction_nm = -turret_torque;
-        let yaw_acc = moments.total_nm() / d.hull_yaw_inertia_kg_m2;
+        let yaw_acc = moments.total_nm() * d.inv.hull_yaw_inertia_1_kg_m2;
         f.yaw_moments = moments;
 
         // --- Ride body equations with the handling loads ------------------
@@ -1407,15 +1515,14 @@ impl Vehicle {
         //   I_x phi'' + sum (h - h_rc,i) m_u,i a_y        = M_roll
         let roll_arm = d.roll_arm_m;
         let mut roll_moment = spring_roll - trunnion_dz * recoil_y + roll_arm * roll * spring_sum;
-        let mut link_inertia = 0.0;
         for (fy, hrc) in fy_axle.iter().zip(d.roll_centre_m) {
             roll_moment += (h - hrc) * fy;
-            link_inertia += (h - hrc) * unsprung_axle;
         }
+        let link_inertia = d.inv.roll_link_inertia_kg_m;
         let ix = r.roll_inertia_kg_m2;
-        let det_y = m * ix + ms * roll_arm * link_inertia;
-        let accel_y = (force_y * ix + ms * roll_arm * roll_moment) / det_y;
-        let roll_acc = (m * roll_moment - link_inertia * force_y) / det_y;
+        let inv_det_y = d.inv.lateral_det_1_kg2_m2;
+        let accel_y = (force_y * ix + ms * roll_arm * roll_moment) * inv_det_y;
+        let roll_acc = (m * roll_moment - link_inertia * force_y) * inv_det_y;
         // Pitch about the sprung CG; the tyres' longitudinal forces (less the
         // wheels' inertia) reach the body at the ground, the recoil at the
         // trunnion; aerodynamic drag is taken at the CG:
@@ -1426,9 +1533,9 @@ impl Vehicle {
             spring_pitch - h * ground_x + trunnion_dz * recoil_x + h * pitch * spring_sum;
         let unsprung = 2.0 * unsprung_axle;
         let iy = r.pitch_inertia_kg_m2;
-        let det_x = m * iy + ms * h * h * unsprung;
-        let accel_x = (force_x * iy - ms * h * pitch_moment) / det_x;
-        let pitch_acc = (m * pitch_moment + h * unsprung * force_x) / det_x;
+        let inv_det_x = d.inv.longitudinal_det_1_kg2_m2;
+        let accel_x = (force_x * iy - ms * h * pitch_moment) * inv_det_x;
+        let pitch_acc = (m * pitch_moment + h * unsprung * force_x) * inv_det_x;
 
         // eq. 18 in a body frame: dv_x/dt = a_x + v_y r, dv_y/dt = a_y - v_x r.
         dx[idx::VX] = accel_x + vy * yaw_rate;
@@ -1439,7 +1546,7 @@ impl Vehicle {
         dx[idx::X] = vx * cy - vy * sy;
         dx[idx::Y] = vx * sy + vy * cy;
         dx[idx::TURRET] = x[idx::TURRET_RATE];
-        dx[idx::TURRET_RATE] = turret_torque / p.gun.turret_inertia_kg_m2 - yaw_acc;
+        dx[idx::TURRET_RATE] = turret_torque * d.inv.turret_inertia_1_kg_m2 - yaw_acc;
 
         // Wheel hop: the links' vertical forces on each axle's wheels carry
         // the geometric load transfer h_rc (F_y - m_u a_y) / t and the
@@ -1447,19 +1554,19 @@ impl Vehicle {
         // through a roll centre that moves sideways as the axle rolls on its
         // tyres, adds W h_rc phi_axle / t. Longitudinally the wheels' inertia
         // m_u a_x R_w / L moves load between the axles.
-        let track = r.track_width_m;
+        let inv_track = d.inv.track_1_m;
         let mut axle_pair_n = [0.0; 2];
         for (k, pair) in axle_pair_n.iter_mut().enumerate() {
             let (left, right) = (2 * k, 2 * k + 1);
-            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) / track;
+            let axle_roll = (x[idx::WHEEL_Z + left] - x[idx::WHEEL_Z + right]) * inv_track;
             let hrc = d.roll_centre_m[k];
             let link = fy_axle[k] - unsprung_axle * accel_y;
             *pair = (hrc * link
                 + unsprung_axle * accel_y * hp.tyre_radius_m
                 + d.axle_sprung_weight_n[k] * hrc * axle_roll)
-                / track;
+                * inv_track;
         }
-        let pitch_pair_n = unsprung * accel_x * hp.tyre_radius_m / (2.0 * r.wheelbase_m());
+        let pitch_pair_n = unsprung * accel_x * hp.tyre_radius_m * d.inv.two_wheelbase_1_m;
         for w in Wheel::ALL {
             let i = w as usize;
             let axle = usize::from(!w.is_front());
@@ -1471,10 +1578,10 @@ impl Vehicle {
                 };
             dx[idx::WHEEL_Z + i] = x[idx::WHEEL_Z_RATE + i];
             dx[idx::WHEEL_Z_RATE + i] =
-                (f.normal_load_n[i] - spring_n[i] + up) / r.wheel_mass_kg - g;
+                (f.normal_load_n[i] - spring_n[i] + up) * d.inv.wheel_mass_1_kg - g;
         }
         dx[idx::HEAVE] = x[idx::HEAVE_RATE];
-        dx[idx::HEAVE_RATE] = heave_force / ms;
+        dx[idx::HEAVE_RATE] = heave_force * d.inv.sprung_mass_1_kg;
         dx[idx::ROLL] = roll_rate;
         dx[idx::ROLL_RATE] = roll_acc;
         dx[idx::PITCH] = pitch_rate;
@@ -1503,7 +1610,8 @@ impl Vehicle {
             };
             let reaction = -f.tyre.fx_n[i] * hp.tyre_radius_m;
             let viscous = hp.wheel_viscous_friction_n_m_s * omega;
-            dx[idx::OMEGA + i] = (engine + reaction - brake - viscous) / hp.wheel_inertia_kg_m2;
+            dx[idx::OMEGA + i] =
+                (engine + reaction - brake - viscous) * d.inv.wheel_inertia_1_kg_m2;
         }
         (dx, f)
     }
@@ -1585,7 +1693,7 @@ impl Vehicle {
     fn forces_at_state_with<M: Math>(&self, u: &StepInputs) -> Forces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
             return unsafe { self.forces_at_state_fast_avx2(u) };
         }
         self.derivative_with::<M>(&self.x, u, self.tyres_now.at(u.road_wheel_angle_rad))
@@ -1593,7 +1701,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
+    #[target_feature(enable = "avx2,fma")]
     #[inline(never)]
     unsafe fn forces_at_state_fast_avx2(&self, u: &StepInputs) -> Forces {
         let angle = u.road_wheel_angle_rad;
@@ -1601,7 +1709,7 @@ impl Vehicle {
         let wheels = match self.tyres_now.at(angle) {
             Some(w) => w,
             None => {
-                evaluated = self.tyres_fast_avx2(&self.x, angle, None);
+                evaluated = self.tyres_fast_avx2(&self.x, Fast::sin_cos(angle), None);
                 &evaluated
             }
         };

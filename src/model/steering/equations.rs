@@ -14,45 +14,40 @@ pub(super) fn universal_joint(c: f64, theta: f64) -> (f64, f64, f64) {
     universal_joint_with::<Libm>(c, theta)
 }
 
-// The functions of the right-hand side's serial chain: `M`'s for the
-// reference, for the fast path the kernels whose polynomials are evaluated
-// by Estrin's scheme (the right-hand side is the step's serial dependency
-// chain nine times per advance: its time is their latency).
+// The right-hand side is on the step's serial dependency chain nine times
+// per advance, so its time is the latency of the chain through the
+// universal joint's atan2 and the efficiency switch's tanh: on the fast
+// path the atan2 divides once (not y / x and then again in atan's
+// reduction) and the four smooth signs are one four-lane tanh, both
+// lane by lane the bits of the scalar kernels' formulas.
 
+/// atan2(y, x) of the universal joint: one division on the fast path.
 #[inline(always)]
-fn chain_sin_cos<M: Math>(x: f64) -> (f64, f64) {
-    if M::REFERENCE {
-        M::sin_cos(x)
+fn joint_atan2<M: Math>(y: f64, x: f64) -> f64 {
+    if !M::REFERENCE && x > 0.0 {
+        fastmath::atan_ratio(y, x)
     } else {
-        fastmath::sin_cos_estrin(x)
-    }
-}
-
-#[inline(always)]
-fn chain_atan2<M: Math>(y: f64, x: f64) -> f64 {
-    if M::REFERENCE {
         M::atan2(y, x)
-    } else {
-        fastmath::atan2_estrin(y, x)
     }
 }
 
-/// tanh of four arguments (one F64x4 evaluation on the fast path).
+/// tanh of four arguments (one F64x4 evaluation on the fast path, lane by
+/// lane the bits of `M::tanh`).
 #[inline(always)]
-fn chain_tanh4<M: Math>(x: [f64; 4]) -> [f64; 4] {
+fn tanh4<M: Math>(x: [f64; 4]) -> [f64; 4] {
     if M::REFERENCE {
         x.map(M::tanh)
     } else {
-        fastmath::tanh4_estrin(F64x4(x)).0
+        fastmath::tanh4(F64x4(x)).0
     }
 }
 
 /// [`universal_joint`] with the functions of `M`.
 #[inline(always)]
 pub(super) fn universal_joint_with<M: Math>(c: f64, theta: f64) -> (f64, f64, f64) {
-    let (s, co) = chain_sin_cos::<M>(theta);
+    let (s, co) = M::sin_cos(theta);
     let sc = s * co;
-    let theta_k = theta + chain_atan2::<M>(sc * (1.0 - c), c * co * co + s * s);
+    let theta_k = theta + joint_atan2::<M>(sc * (1.0 - c), c * co * co + s * s);
     let d = c * c * co * co + s * s;
     let r = c / d;
     let dr = -2.0 * c * sc * (1.0 - c * c) / (d * d);
@@ -121,7 +116,7 @@ pub(super) fn ramp(x: f64, b: f64, inv_b: f64) -> (f64, f64) {
 /// x, with `inv_eps` = 1/eps, evaluated side by side.
 #[inline(always)]
 pub(super) fn smooth_signs<M: Math>(x: [f64; 4], inv_eps: [f64; 4]) -> [(f64, f64); 4] {
-    let t = chain_tanh4::<M>(std::array::from_fn(|i| x[i] * inv_eps[i]));
+    let t = tanh4::<M>(std::array::from_fn(|i| x[i] * inv_eps[i]));
     std::array::from_fn(|i| (t[i], (1.0 - t[i] * t[i]) * inv_eps[i]))
 }
 
