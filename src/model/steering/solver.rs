@@ -159,16 +159,21 @@ pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<Red
 #[inline(always)]
 fn reduced_inverse_into(out: &mut ReducedInverse, m: &[[f64; N]; N], scale: &[f64; N]) -> bool {
     out.kinematic = KINEMATIC.map(|(a, r)| m[a][r] * scale[a] / scale[r]);
-    let mut lu = [[0.0; R]; R];
-    for (ri, &i) in REDUCED.iter().enumerate() {
-        for (rj, &j) in REDUCED.iter().enumerate() {
-            lu[ri][rj] = m[i][j];
-        }
-        for &(angle, rate) in &KINEMATIC {
-            let rj = REDUCED.iter().position(|&r| r == rate).unwrap_or(0);
-            lu[ri][rj] -= m[i][angle] * m[angle][rate];
-        }
-    }
+    // Built element by element (and `e`, `y` below): arrays zeroed first
+    // and then overwritten cost a memset each.
+    let mut lu: [[f64; R]; R] = std::array::from_fn(|ri| {
+        let i = REDUCED[ri];
+        std::array::from_fn(|rj| {
+            let j = REDUCED[rj];
+            let mut v = m[i][j];
+            for &(angle, rate) in &KINEMATIC {
+                if rate == j {
+                    v -= m[i][angle] * m[angle][rate];
+                }
+            }
+            v
+        })
+    });
     let mut perm = [0usize; R];
     if !lu_factor(&mut lu, &mut perm) {
         return false;
@@ -176,22 +181,28 @@ fn reduced_inverse_into(out: &mut ReducedInverse, m: &[[f64; N]; N], scale: &[f6
     // The right-hand sides of the reduced system for b = the unit vector
     // e_j (j = 0..N), as the unscaled solve forms them: b_s = b / S, then
     // rb_i = b_s,i - sum over angles M[i][angle] b_s,angle.
-    let mut e = [[F64x4::splat(0.0); GROUPS]; R];
-    for (ri, &i) in REDUCED.iter().enumerate() {
-        for j in 0..N {
-            let unit = if j == i { 1.0 } else { 0.0 };
-            let eliminated = if KINEMATIC.iter().any(|&(a, _)| a == j) {
-                m[i][j]
-            } else {
-                0.0
-            };
-            e[ri][j / 4].0[j % 4] = (unit - eliminated) / scale[j];
-        }
-    }
+    let e: [[F64x4; GROUPS]; R] = std::array::from_fn(|ri| {
+        let i = REDUCED[ri];
+        std::array::from_fn(|g| {
+            F64x4(std::array::from_fn(|l| {
+                let j = 4 * g + l;
+                if j >= N {
+                    return 0.0;
+                }
+                let unit = if j == i { 1.0 } else { 0.0 };
+                let eliminated = if KINEMATIC.iter().any(|&(a, _)| a == j) {
+                    m[i][j]
+                } else {
+                    0.0
+                };
+                (unit - eliminated) / scale[j]
+            }))
+        })
+    });
     // Forward and back substitution of the 3 x 4 right-hand sides at once.
-    let mut y = [[F64x4::splat(0.0); GROUPS]; R];
+    let mut y: [[F64x4; GROUPS]; R] = std::array::from_fn(|i| e[perm[i]]);
     for i in 0..R {
-        let mut s = e[perm[i]];
+        let mut s = y[i];
         for (j, yj) in y.iter().enumerate().take(i) {
             let l = F64x4::splat(lu[i][j]);
             for g in 0..GROUPS {
