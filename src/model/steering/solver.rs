@@ -277,7 +277,7 @@ impl ReducedInverse {
     }
 }
 
-/// Whether `m` has the kinematic rows [`reduced_factor`] eliminates.
+/// Whether `m` has the kinematic rows [`reduced_inverse_into`] eliminates.
 fn has_kinematic_rows(m: &[[f64; N]; N]) -> bool {
     KINEMATIC
         .iter()
