@@ -1,7 +1,8 @@
 //! Criterion benchmarks of the native model (issue 2's performance figures):
 //! one 1 ms step in straight running and in the firing transient, and the
-//! paper's whole 5 s firing case; the recoil step also with the reference
-//! evaluation (`Evaluation::Reference`), for the speed-up under one load.
+//! paper's whole 5 s firing case; the recoil step also with the SSE2
+//! baseline (`Evaluation::FastBaseline`) and the reference evaluation
+//! (`Evaluation::Reference`), for the speed-ups under one load.
 //! Run with `cargo bench --bench model`; `benchmarks/run` prints the
 //! README's table of the medians.
 use std::hint::black_box;
@@ -51,10 +52,15 @@ fn one_step(c: &mut Criterion) {
 
     // 0.15 s into the recoil: the hull slides sideways and rolls, the
     // rear-left tyre is down to 0.5 kN of its 7.2 kN static load.
-    // The reference evaluation (libm, Newton's peak slips) beside the fast
-    // one, measured under the same machine load.
+    // The SSE2 baseline (what CPUs without AVX2 run) and the reference
+    // evaluation (libm, Newton's peak slips) beside the fast one, measured
+    // under the same machine load.
     for (name, evaluation) in [
         ("step_1ms/after_75mm_shot_90deg", Evaluation::Fast),
+        (
+            "step_1ms/after_75mm_shot_90deg_baseline",
+            Evaluation::FastBaseline,
+        ),
         (
             "step_1ms/after_75mm_shot_90deg_reference",
             Evaluation::Reference,

@@ -3,7 +3,7 @@
 //! loaded so that the valve, the friction and the hydraulics are all active:
 //! the reference evaluation (`Steering::advance`, libm's functions) and the
 //! fast one the vehicle's step runs (polynomial kernels, constants derived
-//! once, in an AVX2 and FMA copy where the CPU has both, as in the vehicle). Run with
+//! once, in an AVX2 copy where the CPU has it, as in the vehicle). Run with
 //! `cargo bench --bench steering`; the figures back the choices of
 //! `src/model/steering/solver.rs` and `docs/steering.md`.
 use std::hint::black_box;
@@ -23,7 +23,7 @@ fn mid_manoeuvre(p: &SteeringParams) -> Steering {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
+#[target_feature(enable = "avx2")]
 #[inline(never)]
 unsafe fn advance_fast_avx2(s: &mut Steering, p: &SteeringParams, c: &SteeringConstants) {
     s.advance_prepared::<Fast>(p, c, 1e-3, black_box(2.0), black_box(-300.0));
@@ -31,8 +31,8 @@ unsafe fn advance_fast_avx2(s: &mut Steering, p: &SteeringParams, c: &SteeringCo
 
 fn advance_fast(s: &mut Steering, p: &SteeringParams, c: &SteeringConstants) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-        // SAFETY: the CPU has AVX2 and FMA.
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2.
         return unsafe { advance_fast_avx2(s, p, c) };
     }
     s.advance_prepared::<Fast>(p, c, 1e-3, black_box(2.0), black_box(-300.0));

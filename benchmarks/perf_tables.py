@@ -100,6 +100,8 @@ def criterion(quick: bool) -> list:
         ("step_1ms/straight_60kmh", "one 1 ms step, straight running at 60 km/h"),
         ("step_1ms/after_75mm_shot_90deg",
          "one 1 ms step 0.15 s after a 75 mm shot at 90 deg (hull sliding and rolling)"),
+        ("step_1ms/after_75mm_shot_90deg_baseline",
+         "the same step with `Evaluation::FastBaseline` (the SSE2 copy, same bits: what CPUs without AVX2 run)"),
         ("step_1ms/after_75mm_shot_90deg_reference",
          "the same step with `Evaluation::Reference` (libm, Newton's peak slips)"),
         ("firing_case_5s/60kmh_75mm_90deg", "the paper's 5 s firing case at 1 ms (60 km/h, 75 mm, 90 deg)"),

@@ -182,8 +182,12 @@ const TRIG_FAST_LIMIT: f64 = 1.0e5;
 /// What the polynomial schemes below need: f64 and its four lanes.
 trait Ring: Copy + Add<Output = Self> + Mul<Output = Self> {
     fn splat(v: f64) -> Self;
-    /// self * a + b rounded once.
-    fn mul_add(self, a: Self, b: Self) -> Self;
+    /// self * a + b, rounded after the product and after the sum: not a
+    /// fused multiply-add, so that the SSE2 baseline (what CPUs without
+    /// AVX2 and FMA run) computes the AVX2 copy's bits at full speed
+    /// instead of through libm's `fma`, which is a software routine on
+    /// exactly those CPUs.
+    fn mul_plus(self, a: Self, b: Self) -> Self;
 }
 
 impl Ring for f64 {
@@ -192,8 +196,8 @@ impl Ring for f64 {
         v
     }
     #[inline(always)]
-    fn mul_add(self, a: Self, b: Self) -> Self {
-        f64::mul_add(self, a, b)
+    fn mul_plus(self, a: Self, b: Self) -> Self {
+        self * a + b
     }
 }
 
@@ -203,8 +207,8 @@ impl Ring for F64x4 {
         F64x4::splat(v)
     }
     #[inline(always)]
-    fn mul_add(self, a: Self, b: Self) -> Self {
-        F64x4::mul_add(self, a, b)
+    fn mul_plus(self, a: Self, b: Self) -> Self {
+        F64x4::mul_plus(self, a, b)
     }
 }
 
@@ -220,10 +224,10 @@ fn estrin6<T: Ring>(c: &[f64; 6], x: T) -> T {
     let k = c.map(T::splat);
     let x2 = x * x;
     let x4 = x2 * x2;
-    let p0 = k[1].mul_add(x, k[0]);
-    let p1 = k[3].mul_add(x, k[2]);
-    let p2 = k[5].mul_add(x, k[4]);
-    p2.mul_add(x4, p1.mul_add(x2, p0))
+    let p0 = k[1].mul_plus(x, k[0]);
+    let p1 = k[3].mul_plus(x, k[2]);
+    let p2 = k[5].mul_plus(x, k[4]);
+    p2.mul_plus(x4, p1.mul_plus(x2, p0))
 }
 
 #[inline(always)]
@@ -232,14 +236,14 @@ fn estrin10<T: Ring>(c: &[f64; 10], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
-    let p0 = k[1].mul_add(x, k[0]);
-    let p1 = k[3].mul_add(x, k[2]);
-    let p2 = k[5].mul_add(x, k[4]);
-    let p3 = k[7].mul_add(x, k[6]);
-    let p4 = k[9].mul_add(x, k[8]);
-    let q0 = p1.mul_add(x2, p0);
-    let q1 = p3.mul_add(x2, p2);
-    p4.mul_add(x8, q1.mul_add(x4, q0))
+    let p0 = k[1].mul_plus(x, k[0]);
+    let p1 = k[3].mul_plus(x, k[2]);
+    let p2 = k[5].mul_plus(x, k[4]);
+    let p3 = k[7].mul_plus(x, k[6]);
+    let p4 = k[9].mul_plus(x, k[8]);
+    let q0 = p1.mul_plus(x2, p0);
+    let q1 = p3.mul_plus(x2, p2);
+    p4.mul_plus(x8, q1.mul_plus(x4, q0))
 }
 
 #[inline(always)]
@@ -248,16 +252,16 @@ fn estrin12<T: Ring>(c: &[f64; 12], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
-    let p0 = k[1].mul_add(x, k[0]);
-    let p1 = k[3].mul_add(x, k[2]);
-    let p2 = k[5].mul_add(x, k[4]);
-    let p3 = k[7].mul_add(x, k[6]);
-    let p4 = k[9].mul_add(x, k[8]);
-    let p5 = k[11].mul_add(x, k[10]);
-    let q0 = p1.mul_add(x2, p0);
-    let q1 = p3.mul_add(x2, p2);
-    let q2 = p5.mul_add(x2, p4);
-    q2.mul_add(x8, q1.mul_add(x4, q0))
+    let p0 = k[1].mul_plus(x, k[0]);
+    let p1 = k[3].mul_plus(x, k[2]);
+    let p2 = k[5].mul_plus(x, k[4]);
+    let p3 = k[7].mul_plus(x, k[6]);
+    let p4 = k[9].mul_plus(x, k[8]);
+    let p5 = k[11].mul_plus(x, k[10]);
+    let q0 = p1.mul_plus(x2, p0);
+    let q1 = p3.mul_plus(x2, p2);
+    let q2 = p5.mul_plus(x2, p4);
+    q2.mul_plus(x8, q1.mul_plus(x4, q0))
 }
 
 /// atan(x), |error| below 2 ulp; NaN for NaN, +-pi/2 at +-infinity.
@@ -291,7 +295,7 @@ pub fn atan(x: f64) -> f64 {
     };
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
+    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
     r.copysign(x)
 }
 
@@ -299,8 +303,8 @@ pub fn atan(x: f64) -> f64 {
 #[inline(always)]
 fn sin_cos_kernel(r: f64) -> (f64, f64) {
     let z = r * r;
-    let s = (r * z).mul_add(estrin6(&SIN_S, z), r);
-    let c = (z * z).mul_add(estrin6(&COS_K, z), 1.0 - 0.5 * z);
+    let s = Ring::mul_plus(r * z, estrin6(&SIN_S, z), r);
+    let c = Ring::mul_plus(z * z, estrin6(&COS_K, z), 1.0 - 0.5 * z);
     (s, c)
 }
 
@@ -367,7 +371,7 @@ fn expm1_small_positive(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let expm1_r = (r * r).mul_add(estrin10(&EXP_X, r), r);
+    let expm1_r = Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     if k_int == 0 {
         return expm1_r;
@@ -382,7 +386,7 @@ fn exp_kernel(x: f64) -> f64 {
     let shifted = x * std::f64::consts::LOG2_E + ROUNDER;
     let k = shifted - ROUNDER;
     let r = (x - k * LN2_HI) - k * LN2_LO;
-    let p = 1.0 + (r * r).mul_add(estrin10(&EXP_X, r), r);
+    let p = 1.0 + Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
     // 2^k from the integer k in the low bits of `shifted`.
     let k_int = shifted.to_bits().wrapping_sub(ROUNDER.to_bits()) as i64;
     let scale = f64::from_bits(((k_int + 1023) as u64) << 52);
@@ -409,7 +413,7 @@ pub fn atan4(x: F64x4) -> F64x4 {
     );
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
+    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
     r.copysign(x)
 }
 
@@ -435,7 +439,7 @@ pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
     );
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
+    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
     r.copysign(y)
 }
 
@@ -451,8 +455,9 @@ pub fn sin4(x: F64x4) -> F64x4 {
     let k = shifted - rounder;
     let r = ((x - k * F64x4::splat(PIO2_1)) - k * F64x4::splat(PIO2_2)) - k * F64x4::splat(PIO2_3);
     let z = r * r;
-    let s = (r * z).mul_add(estrin6(&SIN_S, z), r);
-    let c = (z * z).mul_add(
+    let s = Ring::mul_plus(r * z, estrin6(&SIN_S, z), r);
+    let c = Ring::mul_plus(
+        z * z,
         estrin6(&COS_K, z),
         F64x4::splat(1.0) - F64x4::splat(0.5) * z,
     );
@@ -473,7 +478,7 @@ pub fn exp4(x: F64x4) -> F64x4 {
     let shifted = x * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
     let k = shifted - rounder;
     let r = (x - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let p = F64x4::splat(1.0) + (r * r).mul_add(estrin10(&EXP_X, r), r);
+    let p = F64x4::splat(1.0) + Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
@@ -680,7 +685,7 @@ pub fn atan_ratio(y: f64, x: f64) -> f64 {
     };
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + (t * z).mul_add(estrin12(&ATAN_P, z), off_lo));
+    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
     r.copysign(y)
 }
 
@@ -704,7 +709,7 @@ pub fn tanh4(x: F64x4) -> F64x4 {
     let shifted = a * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
     let k = shifted - rounder;
     let r = (a - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let expm1_r = (r * r).mul_add(estrin10(&EXP_X, r), r);
+    let expm1_r = Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));

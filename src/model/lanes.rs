@@ -92,11 +92,11 @@ impl F64x4 {
         F64x4(lanes!(|i: usize| self.0[i].min(o.0[i])))
     }
 
-    /// self * a + b rounded once, lane-wise (one instruction where the CPU
-    /// has FMA and the code is compiled for it, libm's fma otherwise).
+    /// self * a + b lane-wise, rounded after the product and after the sum
+    /// (not fused: see `fastmath`'s `Ring::mul_plus`).
     #[inline(always)]
-    pub fn mul_add(self, a: Self, b: Self) -> Self {
-        F64x4(lanes!(|i: usize| self.0[i].mul_add(a.0[i], b.0[i])))
+    pub fn mul_plus(self, a: Self, b: Self) -> Self {
+        F64x4(lanes!(|i: usize| self.0[i] * a.0[i] + b.0[i]))
     }
 
     /// Lane-wise `f64::max` (the other lane where one is NaN).

@@ -357,9 +357,9 @@ impl PeakSlipTable {
                 let u = one / w;
                 let atan_u = fastmath::atan_ratio4(one, w);
                 // phi = u - E (u - atan u) - target, fused after the atan.
-                let phi = f.e.mul_add(atan_u - u, u - F64x4::splat(self.target));
+                let phi = f.e.mul_plus(atan_u - u, u - F64x4::splat(self.target));
                 let u2 = u * u;
-                u - phi * (one + u2) / f.one_minus_e.mul_add(u2, one)
+                u - phi * (one + u2) / f.one_minus_e.mul_plus(u2, one)
             }
             None => F64x4(f.e.0.map(|e| peak_u(e, self.target))),
         }
@@ -416,7 +416,7 @@ impl Factors4 {
     /// [`fastmath`], lane by lane.
     #[inline(always)]
     fn eval_at_bx(&self, bx: F64x4) -> F64x4 {
-        let inner = self.e.mul_add(fastmath::atan4(bx), self.one_minus_e * bx);
+        let inner = self.e.mul_plus(fastmath::atan4(bx), self.one_minus_e * bx);
         self.d * fastmath::sin4(F64x4::splat(self.c) * fastmath::atan4(inner))
     }
 }

@@ -65,10 +65,9 @@ pub enum Evaluation {
     /// tyre evaluation: the model as first written, for accuracy checks.
     Reference,
     /// [`Evaluation::Fast`] compiled for the x86-64 baseline only (SSE2),
-    /// never the AVX2 and FMA copy that `Fast` runs where the CPU has both:
-    /// the two give the same bits (the kernels' polynomials use fused
-    /// multiply-adds in both, libm's correctly rounded `fma` here, so this
-    /// variant is slower), which tests/paper_accuracy.rs checks through it.
+    /// never the AVX2 copy that `Fast` runs where the CPU has AVX2: the two
+    /// give the same bits (no fused multiply-add in either), which
+    /// tests/paper_accuracy.rs checks through this variant.
     FastBaseline,
 }
 
@@ -586,9 +585,8 @@ struct Derived {
     tyre: Tyre,
     kingpin: KingpinGeometry,
     steering: SteeringConstants,
-    /// Whether the derivative runs its AVX2 copy (compiled with FMA too, for
-    /// the kernels' fused multiply-adds): [`Evaluation::Fast`] on a CPU
-    /// with AVX2 and FMA.
+    /// Whether the derivative runs its AVX2 copy: [`Evaluation::Fast`] on
+    /// a CPU with AVX2.
     use_avx2: bool,
     total_mass_kg: f64,
     /// Hull yaw inertia without the turret, kg m^2.
@@ -739,7 +737,7 @@ impl Derived {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
+#[target_feature(enable = "avx2")]
 #[inline(never)]
 unsafe fn advance_steering_fast_avx2(
     steering: &mut Steering,
@@ -752,11 +750,9 @@ unsafe fn advance_steering_fast_avx2(
     steering.advance_prepared::<Fast>(p, c, dt_s, driver_input, aligning_nm);
 }
 
-/// AVX2 and FMA, the features of the fast copies.
 fn cpu_has_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
-    return std::arch::is_x86_feature_detected!("avx2")
-        && std::arch::is_x86_feature_detected!("fma");
+    return std::arch::is_x86_feature_detected!("avx2");
     #[cfg(not(target_arch = "x86_64"))]
     false
 }
@@ -968,7 +964,7 @@ impl Vehicle {
         match self.params.sim.evaluation {
             #[cfg(target_arch = "x86_64")]
             Evaluation::Fast if self.derived.use_avx2 => {
-                // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+                // SAFETY: use_avx2 is set only when the CPU has AVX2.
                 unsafe { self.step_fast_avx2(dt_s, inputs) }
             }
             Evaluation::Fast | Evaluation::FastBaseline => self.step_with::<Fast>(dt_s, inputs),
@@ -979,7 +975,7 @@ impl Vehicle {
     /// [`Vehicle::step_with`] for [`Fast`] in an AVX2 copy, as the
     /// derivative: the state arithmetic of RK4 in 256-bit vectors.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2")]
     #[inline(never)]
     unsafe fn step_fast_avx2(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
         self.step_with::<Fast>(dt_s, inputs)
@@ -998,7 +994,7 @@ impl Vehicle {
     ) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2.
             return unsafe { self.derivative_fast_avx2(x, u, steer_sin_cos) };
         }
         self.derivative_out_of_line::<M>(x, u, steer_sin_cos)
@@ -1021,7 +1017,7 @@ impl Vehicle {
     ) -> WheelForces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2.
             return unsafe { self.tyres_fast_avx2(x, (s, c), loads) };
         }
         self.wheels_with::<M>(x, s, c, loads).0
@@ -1035,14 +1031,14 @@ impl Vehicle {
     ) -> (WheelForces, Option<TyreLoads4>) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2.
             return unsafe { self.tyres_and_loads_fast_avx2(x, (s, c)) };
         }
         self.wheels_with::<M>(x, s, c, None)
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2")]
     #[inline(never)]
     unsafe fn tyres_fast_avx2(
         &self,
@@ -1054,7 +1050,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2")]
     #[inline(never)]
     unsafe fn tyres_and_loads_fast_avx2(
         &self,
@@ -1078,7 +1074,7 @@ impl Vehicle {
     /// [`Vehicle::derivative_with`] for [`Fast`] with 256-bit vectors: the four
     /// tyres' lanes fit one register.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2")]
     #[inline(never)]
     unsafe fn derivative_fast_avx2(
         &self,
@@ -1119,7 +1115,7 @@ impl Vehicle {
     ) -> State {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2.
             return unsafe { self.rest_of_derivative_fast_avx2(x, u, wheels) };
         }
         self.rest_of_derivative_out_of_line::<M>(x, u, wheels)
@@ -1136,7 +1132,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2")]
     #[inline(never)]
     unsafe fn rest_of_derivative_fast_avx2(
         &self,
@@ -1276,7 +1272,7 @@ impl Vehicle {
     fn advance_steering<M: Math>(&mut self, dt_s: f64, driver_input: f64, aligning_nm: f64) {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2.
             return unsafe {
                 advance_steering_fast_avx2(
                     &mut self.steering,
@@ -1693,7 +1689,7 @@ impl Vehicle {
     fn forces_at_state_with<M: Math>(&self, u: &StepInputs) -> Forces {
         #[cfg(target_arch = "x86_64")]
         if !M::REFERENCE && self.derived.use_avx2 {
-            // SAFETY: use_avx2 is set only when the CPU has AVX2 and FMA.
+            // SAFETY: use_avx2 is set only when the CPU has AVX2.
             return unsafe { self.forces_at_state_fast_avx2(u) };
         }
         self.derivative_with::<M>(&self.x, u, self.tyres_now.at(u.road_wheel_angle_rad))
@@ -1701,7 +1697,7 @@ impl Vehicle {
     }
 
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
+    #[target_feature(enable = "avx2")]
     #[inline(never)]
     unsafe fn forces_at_state_fast_avx2(&self, u: &StepInputs) -> Forces {
         let angle = u.road_wheel_angle_rad;
