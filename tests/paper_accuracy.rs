@@ -1,7 +1,8 @@
 //! The fast evaluation (polynomial kernels, tabulated peak slips) against
 //! the reference evaluation (libm, Newton at every tyre call) on the
 //! paper's eight firing cases: issue 12 allows at most 1e-6 relative; the
-//! bound asserted here is 1e-11 (5.8e-13 measured after issue 11's physics).
+//! bound asserted here is 1e-11 (8.7e-13 measured, a slip ratio; printed with
+//! `-- --nocapture`).
 //!
 //! Every 1 ms output of the 5 s case is compared: each signal's largest
 //! difference is taken relative to that signal's largest magnitude over the
@@ -73,6 +74,7 @@ fn trajectory_with(
 
 #[test]
 fn every_output_of_the_paper_cases_is_within_1e_11_of_the_reference() {
+    let mut worst = (0.0f64, "");
     for (case, _) in paper_cases() {
         let fast = trajectory(&case, Evaluation::Fast);
         let reference = trajectory(&case, Evaluation::Reference);
@@ -87,6 +89,9 @@ fn every_output_of_the_paper_cases_is_within_1e_11_of_the_reference() {
             }
         }
         for (k, (name, _)) in signals(&reference[0]).into_iter().enumerate() {
+            if diff[k] > worst.0 * peak[k] {
+                worst = (diff[k] / peak[k], name);
+            }
             assert!(
                 diff[k] <= BOUND * peak[k],
                 "{case:?}: {name} differs by {:e} of its peak {}",
@@ -97,6 +102,10 @@ fn every_output_of_the_paper_cases_is_within_1e_11_of_the_reference() {
         // The fast path is a different computation, not the same one.
         assert_ne!(fast.last(), reference.last());
     }
+    eprintln!(
+        "fast against reference, of each signal's peak: worst {:.2e} ({})",
+        worst.0, worst.1
+    );
 }
 
 #[test]
