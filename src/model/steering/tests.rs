@@ -445,6 +445,63 @@ fn the_reduced_solve_equals_the_full_lu_within_rounding() {
     }
 }
 
+/// The explicit reduced inverse against the full LU where the iteration
+/// matrix is worst conditioned within the parameters' ranges: the stiffest
+/// fluid (bulk modulus at its 1e10 Pa bound), chambers and supply a hundred
+/// times smaller (dead volume 2.5e-7 m^3, supply 1/100), the largest substep
+/// the parameter allows (2 ms) down to its smallest (1 us), held and
+/// hands-off. A product with an explicit inverse loses accuracy with the
+/// condition number where substitution does not; this bounds what it loses.
+#[test]
+fn the_reduced_inverse_holds_at_the_stiff_corners_of_the_parameter_ranges() {
+    use super::solver::{iteration_matrix, lu_factor, reduced_inverse, scaled_solve, SCALE};
+    let gamma = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+    let mut worst = 0.0f64;
+    for hands_off in [0.0, 1.0] {
+        let mut p = SteeringParams {
+            bulk_modulus_pa: 1e10,
+            hands_off,
+            ..SteeringParams::default()
+        };
+        p.chamber_dead_volume_m3 *= 1e-2;
+        p.supply_volume_m3 *= 1e-2;
+        p.validate().expect("corner inside the declared ranges");
+        let d = Derived::new(&p);
+        let mut st = settle(&p, if hands_off > 0.5 { 0.0 } else { 2.0 }, -700.0, 0.3);
+        st.x[OM] += 0.3;
+        let x = st.x;
+        let mut j = [[0.0; N]; N];
+        rhs::<true>(&p, &d, &x, x[TH] + 1e-3, -100.0, &mut j);
+        for h in [1e-6, 2.5e-4, 2e-3] {
+            let m = iteration_matrix(&j, gamma * h);
+            let mut full = m;
+            let mut perm = [0usize; N];
+            assert!(lu_factor(&mut full, &mut perm));
+            let map = reduced_inverse(&m, &SCALE).expect("regular");
+            for seed in 0..5 {
+                let b: [f64; N] =
+                    std::array::from_fn(|i| (((i * 7 + seed * 3) % 11) as f64 - 5.0) * SCALE[i]);
+                let zf = scaled_solve(&full, &perm, &b);
+                let zm = map.solve(&b);
+                let size = zf.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+                for i in 0..N {
+                    let e = (zf[i] - zm[i]).abs() / size;
+                    worst = worst.max(e);
+                    assert!(
+                        e <= 1e-12,
+                        "hands_off {hands_off}, h {h}, row {i}: {} vs {}",
+                        zf[i],
+                        zm[i]
+                    );
+                }
+            }
+        }
+    }
+    eprintln!(
+        "explicit inverse against LU at the stiff corners: worst {worst:.1e} of the solution"
+    );
+}
+
 #[test]
 fn the_aux_quantities_alone_are_those_of_the_right_hand_side() {
     use super::equations::aux_with;
