@@ -264,39 +264,34 @@ fn estrin12<T: Ring>(c: &[f64; 12], x: T) -> T {
     q2.mul_plus(x8, q1.mul_plus(x4, q0))
 }
 
-/// atan(x), |error| below 2 ulp; NaN for NaN, +-pi/2 at +-infinity.
+/// atan(x), |error| below 2 ulp; NaN for NaN, +-pi/2 at +-infinity: the
+/// argument reduction of [`atan_ratio`] at x = 1 (t = -1/x beyond
+/// tan(3pi/8), (x - 1)/(x + 1) between, x itself below), whose products
+/// and quotient by 1 are exact.
 #[inline(always)]
 pub fn atan(x: f64) -> f64 {
-    let ax = x.abs();
-    let big = ax > TAN_3PI_8;
-    let mid = ax > TAN_PI_8;
-    // atan(x) = off + atan(t) with |t| <= tan(pi/8): t = -1/x beyond
-    // tan(3pi/8), (x - 1)/(x + 1) between, x itself below.
-    let num = if big {
-        -1.0
+    atan_ratio(x, 1.0)
+}
+
+/// atan(y / x) for x > 0 with the one division of the argument reduction
+/// (a lane of [`atan_ratio4`], lane by lane its bits): atan off the
+/// quotient would divide twice in series. Within 2 ulp of atan2(y, x).
+#[inline(always)]
+pub fn atan_ratio(y: f64, x: f64) -> f64 {
+    let ay = y.abs();
+    let big = ay > TAN_3PI_8 * x;
+    let mid = ay > TAN_PI_8 * x;
+    let (num, den, off_hi, off_lo) = if big {
+        (-x, ay, PI_2_HI, PI_2_LO)
     } else if mid {
-        ax - 1.0
+        (ay - x, ay + x, PI_4_HI, PI_4_LO)
     } else {
-        ax
-    };
-    let den = if big {
-        ax
-    } else if mid {
-        ax + 1.0
-    } else {
-        1.0
-    };
-    let (off_hi, off_lo) = if big {
-        (PI_2_HI, PI_2_LO)
-    } else if mid {
-        (PI_4_HI, PI_4_LO)
-    } else {
-        (0.0, 0.0)
+        (ay, x, 0.0, 0.0)
     };
     let t = num / den;
     let z = t * t;
     let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
-    r.copysign(x)
+    r.copysign(y)
 }
 
 /// sin and cos of r, |r| <= pi/4.
@@ -365,6 +360,36 @@ pub fn tanh(x: f64) -> f64 {
     (e / (e + 2.0)).copysign(x)
 }
 
+/// [`tanh`] of four lanes, lane by lane the same bits: four smooth
+/// signs in one evaluation.
+#[inline(always)]
+pub fn tanh4(x: F64x4) -> F64x4 {
+    let ax = x.abs();
+    let limit = F64x4::splat(22.0);
+    let saturated = ax.ge(limit);
+    let one = F64x4::splat(1.0).copysign(x);
+    if saturated.all() {
+        return one;
+    }
+    // NaN lanes are neither inside nor saturated: they return x.
+    let inside = ax.lt(limit);
+    let a = F64x4::splat(2.0) * inside.select(ax, F64x4::splat(0.0));
+    // expm1_small_positive without its branch at k = 0, where the scale
+    // is exactly 1 and the general formula gives the same bits.
+    let rounder = F64x4::splat(ROUNDER);
+    let shifted = a * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
+    let k = shifted - rounder;
+    let r = (a - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
+    let expm1_r = Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
+    let k_int = shifted
+        .to_bits()
+        .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
+    let scale = F64x4::from_bits(k_int.wrapping_add(U64x4::splat(1023)).shift_left(52));
+    let e = scale * expm1_r + (scale - F64x4::splat(1.0));
+    let t = (e / (e + F64x4::splat(2.0))).copysign(x);
+    inside.select(t, saturated.select(one, x))
+}
+
 /// exp(x) - 1 for 0 <= x < 45, without the cancellation of exp(x) - 1.
 #[inline(always)]
 fn expm1_small_positive(x: f64) -> f64 {
@@ -396,25 +421,7 @@ fn exp_kernel(x: f64) -> f64 {
 /// [`atan`] of four lanes, lane by lane the same bits.
 #[inline(always)]
 pub fn atan4(x: F64x4) -> F64x4 {
-    let one = F64x4::splat(1.0);
-    let ax = x.abs();
-    let big = ax.gt(F64x4::splat(TAN_3PI_8));
-    let mid = ax.gt(F64x4::splat(TAN_PI_8));
-    let num = big.select(-one, mid.select(ax - one, ax));
-    let den = big.select(ax, mid.select(ax + one, one));
-    let zero = F64x4::splat(0.0);
-    let off_hi = big.select(
-        F64x4::splat(PI_2_HI),
-        mid.select(F64x4::splat(PI_4_HI), zero),
-    );
-    let off_lo = big.select(
-        F64x4::splat(PI_2_LO),
-        mid.select(F64x4::splat(PI_4_LO), zero),
-    );
-    let t = num / den;
-    let z = t * t;
-    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
-    r.copysign(x)
+    atan_ratio4(x, F64x4::splat(1.0))
 }
 
 /// atan(y / x) of four lanes for x > 0, from y and x with the one division
@@ -663,65 +670,6 @@ mod tests {
         assert_eq!(exp(-800.0), 0.0);
         assert!(exp(f64::NAN).is_nan());
     }
-}
-
-// ---- Kernels for the steering's right-hand side ----
-
-/// atan(y / x) for x > 0 with the one division of the argument reduction,
-/// as a lane of [`atan_ratio4`] (lane by lane its bits): for the universal
-/// joint, whose atan2 is on the steering's serial chain. Within 2 ulp of
-/// atan2(y, x).
-#[inline(always)]
-pub fn atan_ratio(y: f64, x: f64) -> f64 {
-    let ay = y.abs();
-    let big = ay > TAN_3PI_8 * x;
-    let mid = ay > TAN_PI_8 * x;
-    let (num, den, off_hi, off_lo) = if big {
-        (-x, ay, PI_2_HI, PI_2_LO)
-    } else if mid {
-        (ay - x, ay + x, PI_4_HI, PI_4_LO)
-    } else {
-        (ay, x, 0.0, 0.0)
-    };
-    let t = num / den;
-    let z = t * t;
-    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
-    r.copysign(y)
-}
-
-/// [`tanh`] of four lanes, lane by lane the same bits: the steering's four
-/// smooth signs in one evaluation.
-#[inline(always)]
-pub fn tanh4(x: F64x4) -> F64x4 {
-    let ax = x.abs();
-    let limit = F64x4::splat(22.0);
-    let saturated = ax.ge(limit);
-    let one = F64x4::splat(1.0).copysign(x);
-    if saturated.all() {
-        return one;
-    }
-    // NaN lanes are neither inside nor saturated: they return x.
-    let inside = ax.lt(limit);
-    let a = F64x4::splat(2.0) * inside.select(ax, F64x4::splat(0.0));
-    // expm1_small_positive without its branch at k = 0, where the scale
-    // is exactly 1 and the general formula gives the same bits.
-    let rounder = F64x4::splat(ROUNDER);
-    let shifted = a * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
-    let k = shifted - rounder;
-    let r = (a - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let expm1_r = Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
-    let k_int = shifted
-        .to_bits()
-        .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
-    let scale = F64x4::from_bits(k_int.wrapping_add(U64x4::splat(1023)).shift_left(52));
-    let e = scale * expm1_r + (scale - F64x4::splat(1.0));
-    let t = (e / (e + F64x4::splat(2.0))).copysign(x);
-    inside.select(t, saturated.select(one, x))
-}
-
-#[cfg(test)]
-mod steering_kernel_tests {
-    use super::*;
 
     /// Arguments with the edge cases: signed zeros, subnormals, the
     /// saturation at +-22 and either side of it, infinities, NaN.
@@ -777,12 +725,6 @@ mod steering_kernel_tests {
 
     #[test]
     fn atan_ratio_is_a_lane_of_atan_ratio4_and_within_two_ulp() {
-        let ulps = |a: f64, b: f64| {
-            if a == b {
-                return 0.0;
-            }
-            (a - b).abs() / (b.abs() * f64::EPSILON).max(f64::MIN_POSITIVE)
-        };
         let mut w: f64 = 0.0;
         for i in 0..20_000 {
             // Angles over the right half-plane, radii from 1e-3 to 7.
