@@ -99,16 +99,33 @@ impl Orifice {
     }
 }
 
-/// C1 ramp: 0 for x <= 0, x^2/(2b) on (0, b), x - b/2 beyond, with
-/// `inv_b` = 1/b. Returns (value, slope).
-#[inline(always)]
-pub(super) fn ramp(x: f64, b: f64, inv_b: f64) -> (f64, f64) {
-    if x <= 0.0 {
-        (0.0, 0.0)
-    } else if x < b {
-        (0.5 * x * x * inv_b, x * inv_b)
-    } else {
-        (x - 0.5 * b, 1.0)
+/// The onset band of a C1 ramp (a stop or a valve opening): its width b,
+/// in the unit of the ramped quantity, and 1/b, computed once.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Band {
+    width: f64,
+    inv_width: f64,
+}
+
+impl Band {
+    pub(super) fn new(width: f64) -> Self {
+        Self {
+            width,
+            inv_width: 1.0 / width,
+        }
+    }
+
+    /// C1 ramp: 0 for x <= 0, x^2/(2b) on (0, b), x - b/2 beyond. Returns
+    /// (value, slope).
+    #[inline(always)]
+    pub(super) fn ramp(&self, x: f64) -> (f64, f64) {
+        if x <= 0.0 {
+            (0.0, 0.0)
+        } else if x < self.width {
+            (0.5 * x * x * self.inv_width, x * self.inv_width)
+        } else {
+            (x - 0.5 * self.width, 1.0)
+        }
     }
 }
 
@@ -154,12 +171,12 @@ pub(super) struct Derived {
     pub(super) inv_efficiency_power_scale: f64,
     pub(super) inv_linkage_friction_speed: f64,
     pub(super) inv_road_wheel_friction_rate: f64,
-    /// Reciprocal onset widths of the ramps: gear stop, 1/m; wheel stop,
-    /// 1/rad; relief and check valves, 1/Pa.
-    pub(super) inv_gear_stop_band: f64,
-    pub(super) inv_wheel_stop_band: f64,
-    pub(super) inv_relief_band: f64,
-    pub(super) inv_check_valve_band: f64,
+    /// Onset bands of the ramps: gear stop, m; wheel stop, rad; relief and
+    /// check valves, Pa.
+    pub(super) gear_stop_band: Band,
+    pub(super) wheel_stop_band: Band,
+    pub(super) relief_band: Band,
+    pub(super) check_valve_band: Band,
     pub(super) orifice: Orifice,
 }
 
@@ -188,10 +205,10 @@ impl Derived {
             inv_efficiency_power_scale: 1.0 / p.efficiency_power_scale_w,
             inv_linkage_friction_speed: 1.0 / p.linkage_friction_speed_m_s,
             inv_road_wheel_friction_rate: 1.0 / p.road_wheel_friction_rate_rad_s,
-            inv_gear_stop_band: 1.0 / p.gear_stop_band_m,
-            inv_wheel_stop_band: 1.0 / p.wheel_stop_band_rad,
-            inv_relief_band: 1.0 / p.relief_band_pa,
-            inv_check_valve_band: 1.0 / p.check_valve_band_pa,
+            gear_stop_band: Band::new(p.gear_stop_band_m),
+            wheel_stop_band: Band::new(p.wheel_stop_band_rad),
+            relief_band: Band::new(p.relief_band_pa),
+            check_valve_band: Band::new(p.check_valve_band_pa),
             orifice: Orifice::new(p.orifice_transition_pa),
         }
     }
@@ -304,9 +321,8 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let inv_ml = d.inv_linkage_mass;
     let ksl = p.wheel_pair_stiffness_nm_rad();
     let spring = ksl * (y * d.inv_nm - de); // T_KL, eq. 35
-    let gsb = (p.gear_stop_band_m, d.inv_gear_stop_band);
-    let (sp, dsp) = ramp(y - d.y_max, gsb.0, gsb.1);
-    let (sn, dsn) = ramp(-y - d.y_max, gsb.0, gsb.1);
+    let (sp, dsp) = d.gear_stop_band.ramp(y - d.y_max);
+    let (sn, dsn) = d.gear_stop_band.ramp(-y - d.y_max);
     let kgs = p.gear_stop_stiffness_n_m;
     let f_stop = -kgs * (sp - sn);
     f[Y] = v;
@@ -316,9 +332,8 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
 
     // ---- road wheels, eqs. 34-35 ----
     let inv_ifw = d.inv_road_wheel_inertia;
-    let wsb = (p.wheel_stop_band_rad, d.inv_wheel_stop_band);
-    let (wp, dwp) = ramp(de - d.d_stop, wsb.0, wsb.1);
-    let (wn, dwn) = ramp(-de - d.d_stop, wsb.0, wsb.1);
+    let (wp, dwp) = d.wheel_stop_band.ramp(de - d.d_stop);
+    let (wn, dwn) = d.wheel_stop_band.ramp(-de - d.d_stop);
     let kws = p.wheel_stop_stiffness_nm_rad;
     let t_stop = -kws * (wp - wn);
     f[DE] = rd;
@@ -343,11 +358,7 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let qb = d.cq * a2 * gb;
     let qc = d.cq * a1 * gc;
     let qd = d.cq * a2 * gd;
-    let (rv, drv) = ramp(
-        ps - po - p.relief_pressure_pa,
-        p.relief_band_pa,
-        d.inv_relief_band,
-    );
+    let (rv, drv) = d.relief_band.ramp(ps - po - p.relief_pressure_pa);
     let q_relief = p.relief_gain_m3_s_pa * rv;
     let beta = p.bulk_modulus_pa;
     let half = 0.5 * p.cylinder_length_m;
@@ -359,10 +370,9 @@ pub(super) fn rhs_with<M: Math, const JAC: bool>(
     let piston_flow = d.kappa_ap * v;
     let kcv = p.check_valve_gain_m3_s_pa;
     let p_open = po - p.check_valve_cracking_pa;
-    let cvb = (p.check_valve_band_pa, d.inv_check_valve_band);
-    let (cvs, dcvs) = ramp(p_open - ps, cvb.0, cvb.1);
-    let (cvl, dcvl) = ramp(p_open - pl, cvb.0, cvb.1);
-    let (cvr, dcvr) = ramp(p_open - pr, cvb.0, cvb.1);
+    let (cvs, dcvs) = d.check_valve_band.ramp(p_open - ps);
+    let (cvl, dcvl) = d.check_valve_band.ramp(p_open - pl);
+    let (cvr, dcvr) = d.check_valve_band.ramp(p_open - pr);
     let nl = qb - qc - piston_flow + kcv * cvl;
     let nr = qa - qd + piston_flow + kcv * cvr;
     let cs = d.supply_stiffness;
