@@ -20,7 +20,7 @@
 //! scale sets the truck tyre's cornering coefficient, and a length scale its
 //! pneumatic trail. `TyreParams::sae_870421()` is the unscaled 1987 set.
 
-use crate::model::fastmath::{self, Libm, Math};
+use crate::model::fastmath::{self, Math};
 use crate::model::lanes::{F64x4, Mask4};
 use crate::model::params::{check_specs, param_struct, Expected, ParamError};
 
@@ -286,12 +286,16 @@ impl PeakSlipTable {
         }
         table.nodes = Some(nodes);
         // Checked at the middle of each interval, where a cubic Hermite
-        // interpolant's error peaks: this runs at every instantiation.
-        let accurate = (0..PEAK_TABLE_INTERVALS).all(|k| {
-            let fz = (k as f64 + 0.5) * step_kn;
-            let exact = peak_u(e_at(fz), target);
-            (table.tabulated_u::<Libm>(&nodes, fz, e_at(fz)) - exact).abs()
-                <= PEAK_TABLE_TOLERANCE * exact
+        // interpolant's error peaks, through the lanes the model steps
+        // with: this runs at every instantiation.
+        let accurate = (0..PEAK_TABLE_INTERVALS / 4).all(|k| {
+            let fz: [f64; 4] = std::array::from_fn(|l| ((4 * k + l) as f64 + 0.5) * step_kn);
+            let e = fz.map(e_at);
+            let u = table.tabulated_u4(&nodes, F64x4(fz), F64x4(e), F64x4(e.map(|e| 1.0 - e)));
+            (0..4).all(|l| {
+                let exact = peak_u(e[l], target);
+                (u.0[l] - exact).abs() <= PEAK_TABLE_TOLERANCE * exact
+            })
         });
         if !accurate {
             table.nodes = None;
@@ -299,32 +303,47 @@ impl PeakSlipTable {
         table
     }
 
-    /// u* from the table at a load of `fz_kn` (0 <= fz_kn <=
-    /// max_fit_load_kn), where the channel's curvature factor is `e`.
+    /// u* from the table at four loads `fz_kn` (0 <= fz_kn <=
+    /// max_fit_load_kn, kN), where the channel's curvature factor is `e`
+    /// and `one_minus_e` = 1 - e: the interpolant of 1/u* and one Newton
+    /// step.
     #[inline(always)]
-    fn tabulated_u<M: Math>(
+    fn tabulated_u4(
         &self,
         nodes: &[[f64; 2]; PEAK_TABLE_INTERVALS + 1],
-        fz_kn: f64,
-        e: f64,
-    ) -> f64 {
-        let s = fz_kn * self.inv_step_kn;
-        let i = (s as usize).min(PEAK_TABLE_INTERVALS - 1);
-        let t = s - i as f64;
-        let ([w0, m0], [w1, m1]) = (nodes[i], nodes[i + 1]);
-        let h = self.step_kn;
+        fz_kn: F64x4,
+        e: F64x4,
+        one_minus_e: F64x4,
+    ) -> F64x4 {
+        // The four lanes' table rows, then the interpolation and the Newton
+        // step in lanes.
+        let s = fz_kn * F64x4::splat(self.inv_step_kn);
+        let mut t = F64x4::splat(0.0);
+        let (mut w0, mut m0, mut w1, mut m1) = (t, t, t, t);
+        for i in 0..4 {
+            let k = (s.0[i] as usize).min(PEAK_TABLE_INTERVALS - 1);
+            t.0[i] = s.0[i] - k as f64;
+            [w0.0[i], m0.0[i]] = nodes[k];
+            [w1.0[i], m1.0[i]] = nodes[k + 1];
+        }
+        let h = F64x4::splat(self.step_kn);
+        let (one, two, three) = (F64x4::splat(1.0), F64x4::splat(2.0), F64x4::splat(3.0));
         let t2 = t * t;
         let t3 = t2 * t;
-        let w = (2.0 * t3 - 3.0 * t2 + 1.0) * w0
-            + (t3 - 2.0 * t2 + t) * h * m0
-            + (3.0 * t2 - 2.0 * t3) * w1
+        let w = (two * t3 - three * t2 + one) * w0
+            + (t3 - two * t2 + t) * h * m0
+            + (three * t2 - two * t3) * w1
             + (t3 - t2) * h * m1;
-        let u = 1.0 / w;
-        let phi = u - e * (u - M::atan(u)) - self.target;
+        // atan(1 / w) from w itself: the reciprocal and the kernel's
+        // reduction run side by side, not in series.
+        let u = one / w;
+        let atan_u = fastmath::atan_ratio4(one, w);
+        // phi = u - E (u - atan u) - target as E (atan u - u) + (u - target).
+        let phi = e.mul_plus(atan_u - u, u - F64x4::splat(self.target));
         // Newton's step phi / phi' with phi' = (1 + (1 - E) u^2) / (1 + u^2)
         // as one quotient.
         let u2 = u * u;
-        u - phi * (1.0 + u2) / (1.0 + (1.0 - e) * u2)
+        u - phi * (one + u2) / one_minus_e.mul_plus(u2, one)
     }
 
     /// The roots u* = B x* of four lanes (infinite where the curve has no
@@ -332,35 +351,7 @@ impl PeakSlipTable {
     #[inline(always)]
     fn peak_u4(&self, f: &Factors4, fz_kn: F64x4) -> F64x4 {
         match &self.nodes {
-            Some(nodes) => {
-                // The four lanes' table rows, then the interpolation and
-                // the Newton step in lanes.
-                let s = fz_kn * F64x4::splat(self.inv_step_kn);
-                let mut t = F64x4::splat(0.0);
-                let (mut w0, mut m0, mut w1, mut m1) = (t, t, t, t);
-                for i in 0..4 {
-                    let k = (s.0[i] as usize).min(PEAK_TABLE_INTERVALS - 1);
-                    t.0[i] = s.0[i] - k as f64;
-                    [w0.0[i], m0.0[i]] = nodes[k];
-                    [w1.0[i], m1.0[i]] = nodes[k + 1];
-                }
-                let h = F64x4::splat(self.step_kn);
-                let (one, two, three) = (F64x4::splat(1.0), F64x4::splat(2.0), F64x4::splat(3.0));
-                let t2 = t * t;
-                let t3 = t2 * t;
-                let w = (two * t3 - three * t2 + one) * w0
-                    + (t3 - two * t2 + t) * h * m0
-                    + (three * t2 - two * t3) * w1
-                    + (t3 - t2) * h * m1;
-                // atan(1 / w) from w itself: the reciprocal and the
-                // kernel's reduction run side by side, not in series.
-                let u = one / w;
-                let atan_u = fastmath::atan_ratio4(one, w);
-                // phi = u - E (u - atan u) - target, fused after the atan.
-                let phi = f.e.mul_plus(atan_u - u, u - F64x4::splat(self.target));
-                let u2 = u * u;
-                u - phi * (one + u2) / f.one_minus_e.mul_plus(u2, one)
-            }
+            Some(nodes) => self.tabulated_u4(nodes, fz_kn, f.e, f.one_minus_e),
             None => F64x4(f.e.0.map(|e| peak_u(e, self.target))),
         }
     }
@@ -668,8 +659,8 @@ impl Tyre {
         }
     }
 
-    /// [`Tyre::forces4`] for `M` = [`Fast`], [`tyre_forces`] lane by lane
-    /// for [`Libm`].
+    /// [`Tyre::forces4`] for `M` = [`fastmath::Fast`], [`tyre_forces`] lane
+    /// by lane for [`fastmath::Libm`].
     #[inline(always)]
     pub fn forces4_with<M: Math>(
         &self,
