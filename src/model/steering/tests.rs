@@ -395,13 +395,50 @@ fn linearised_model_is_stable_at_operating_points() {
     }
 }
 
-#[test]
-fn the_reduced_solve_equals_the_full_lu_within_rounding() {
+/// Solves the iteration matrix of `p` at state `x` for substeps `hs` by the
+/// full LU and by the explicit reduced inverse, on the scaled system itself
+/// and on the unscaled one through the scaling the solver uses, five
+/// right-hand sides each: asserts that every row agrees within 1e-12 of the
+/// LU solution's largest entry and returns the largest difference found so.
+fn assert_reduced_inverse_matches_lu(p: &SteeringParams, x: &[f64; N], hs: &[f64]) -> f64 {
     use super::solver::{
         iteration_matrix, lu_factor, lu_solve, reduced_inverse, scaled_solve, SCALE,
     };
+    let gamma = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+    let d = Derived::new(p);
+    let mut j = [[0.0; N]; N];
+    rhs::<true>(p, &d, x, x[TH] + 1e-3, -100.0, &mut j);
+    let mut worst = 0.0f64;
+    let mut close = |zf: &[f64; N], zr: &[f64; N], what: &str| {
+        let size = zf.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+        for i in 0..N {
+            let e = (zf[i] - zr[i]).abs() / size;
+            worst = worst.max(e);
+            assert!(e <= 1e-12, "{what}, row {i}: {} vs {}", zf[i], zr[i]);
+        }
+    };
+    for &h in hs {
+        let m = iteration_matrix(&j, gamma * h);
+        let mut full = m;
+        let mut perm = [0usize; N];
+        assert!(lu_factor(&mut full, &mut perm));
+        let reduced = reduced_inverse(&m, &[1.0; N]).expect("regular");
+        let unscaled = reduced_inverse(&m, &SCALE).expect("regular");
+        for seed in 0..5 {
+            let b: [f64; N] = std::array::from_fn(|i| ((i * 7 + seed * 3) % 11) as f64 - 5.0);
+            let zf = lu_solve(&full, &perm, &b);
+            close(&zf, &reduced.solve(&b), &format!("h {h}, scaled"));
+            let bu: [f64; N] = std::array::from_fn(|i| b[i] * SCALE[i]);
+            let zu = scaled_solve(&full, &perm, &bu);
+            close(&zu, &unscaled.solve(&bu), &format!("h {h}, unscaled"));
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_reduced_solve_equals_the_full_lu_within_rounding() {
     let p = SteeringParams::default();
-    let d = Derived::new(&p);
     let mut pts = vec![Steering::new(&p).x];
     for (sw, ta) in [(1.0, -600.0), (12.0, -800.0), (-3.0, 400.0), (0.2, 1500.0)] {
         let mut st = settle(&p, sw, ta, 0.6);
@@ -409,39 +446,8 @@ fn the_reduced_solve_equals_the_full_lu_within_rounding() {
         st.x[RD] -= 0.05;
         pts.push(st.x);
     }
-    let gamma = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
-    let close = |zf: &[f64; N], zr: &[f64; N], what: &str| {
-        let scale = zf.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-        for i in 0..N {
-            assert!(
-                (zf[i] - zr[i]).abs() <= 1e-12 * scale,
-                "{what}, row {i}: {} vs {}",
-                zf[i],
-                zr[i]
-            );
-        }
-    };
     for x in pts {
-        let mut j = [[0.0; N]; N];
-        rhs::<true>(&p, &d, &x, x[TH] + 1e-3, -100.0, &mut j);
-        for h in [1e-4, 2.5e-4, 1e-3] {
-            let m = iteration_matrix(&j, gamma * h);
-            let mut full = m;
-            let mut perm = [0usize; N];
-            assert!(lu_factor(&mut full, &mut perm));
-            // On the scaled system itself, and on the unscaled one through
-            // the scaling the solver uses.
-            let reduced = reduced_inverse(&m, &[1.0; N]).expect("regular");
-            let unscaled = reduced_inverse(&m, &SCALE).expect("regular");
-            for seed in 0..5 {
-                let b: [f64; N] = std::array::from_fn(|i| ((i * 7 + seed * 3) % 11) as f64 - 5.0);
-                let zf = lu_solve(&full, &perm, &b);
-                close(&zf, &reduced.solve(&b), &format!("h {h}, scaled"));
-                let bu: [f64; N] = std::array::from_fn(|i| b[i] * SCALE[i]);
-                let zu = scaled_solve(&full, &perm, &bu);
-                close(&zu, &unscaled.solve(&bu), &format!("h {h}, unscaled"));
-            }
-        }
+        assert_reduced_inverse_matches_lu(&p, &x, &[1e-4, 2.5e-4, 1e-3]);
     }
 }
 
@@ -454,8 +460,6 @@ fn the_reduced_solve_equals_the_full_lu_within_rounding() {
 /// condition number where substitution does not; this bounds what it loses.
 #[test]
 fn the_reduced_inverse_holds_at_the_stiff_corners_of_the_parameter_ranges() {
-    use super::solver::{iteration_matrix, lu_factor, reduced_inverse, scaled_solve, SCALE};
-    let gamma = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
     let mut worst = 0.0f64;
     for hands_off in [0.0, 1.0] {
         let mut p = SteeringParams {
@@ -466,36 +470,10 @@ fn the_reduced_inverse_holds_at_the_stiff_corners_of_the_parameter_ranges() {
         p.chamber_dead_volume_m3 *= 1e-2;
         p.supply_volume_m3 *= 1e-2;
         p.validate().expect("corner inside the declared ranges");
-        let d = Derived::new(&p);
         let mut st = settle(&p, if hands_off > 0.5 { 0.0 } else { 2.0 }, -700.0, 0.3);
         st.x[OM] += 0.3;
-        let x = st.x;
-        let mut j = [[0.0; N]; N];
-        rhs::<true>(&p, &d, &x, x[TH] + 1e-3, -100.0, &mut j);
-        for h in [1e-6, 2.5e-4, 2e-3] {
-            let m = iteration_matrix(&j, gamma * h);
-            let mut full = m;
-            let mut perm = [0usize; N];
-            assert!(lu_factor(&mut full, &mut perm));
-            let map = reduced_inverse(&m, &SCALE).expect("regular");
-            for seed in 0..5 {
-                let b: [f64; N] =
-                    std::array::from_fn(|i| (((i * 7 + seed * 3) % 11) as f64 - 5.0) * SCALE[i]);
-                let zf = scaled_solve(&full, &perm, &b);
-                let zm = map.solve(&b);
-                let size = zf.iter().fold(0.0f64, |a, v| a.max(v.abs()));
-                for i in 0..N {
-                    let e = (zf[i] - zm[i]).abs() / size;
-                    worst = worst.max(e);
-                    assert!(
-                        e <= 1e-12,
-                        "hands_off {hands_off}, h {h}, row {i}: {} vs {}",
-                        zf[i],
-                        zm[i]
-                    );
-                }
-            }
-        }
+        let e = assert_reduced_inverse_matches_lu(&p, &st.x, &[1e-6, 2.5e-4, 2e-3]);
+        worst = worst.max(e);
     }
     eprintln!(
         "explicit inverse against LU at the stiff corners: worst {worst:.1e} of the solution"
