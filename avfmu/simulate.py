@@ -36,7 +36,7 @@ from . import metrics as metricsmod
 from .instance import FmiCallError, Instance, STATUS_NAMES
 from .outcome import COMPLETED, FAILED, REFUSED, ROLLED_OVER, Outcome
 
-BOOLEAN_OUTPUTS = ("wheel_lift_off", "tipped_over")
+BOOLEAN_OUTPUTS = ("wheel_lift_off", "two_wheel_lift", "tipped_over")
 INTEGER_OUTPUTS = ("shots_fired",)
 # what the FMU says when it ends a run at the tip-over angle
 _ROLLOVER = re.compile(r"turns over|tip(ped|s)?[- ]over|roll(ed|s)? over", re.I)

@@ -42,27 +42,32 @@ NHTSA_TWO_WHEEL_LIFT_M = 0.0508                # 2 in
 # ---------------------------------------------------------------- ISO 4138
 
 def understeer_gradient(lateral_acceleration_m_s2, road_wheel_angle_rad, curvature_1_m, wheelbase_m,
-                        max_lateral_acceleration_m_s2=None, at_m_s2=None):
+                        max_lateral_acceleration_m_s2=None, at_m_s2=None, degree=2):
     """ISO 4138 understeer gradient (rad per m/s^2) from steady-state points:
     the slope of (delta - L kappa) against a_y over the points with |a_y| up
     to MAX (all when None). delta is the mean front road-wheel angle, kappa
     the path curvature, L the wheelbase; for a constant radius L kappa is
     constant and the gradient is that of delta alone. The standard's
     gradient is local (a derivative at a lateral acceleration): with AT
-    given, a quadratic is fitted and its derivative at AT returned (e.g. AT
-    = 0: the gradient at low lateral acceleration); otherwise the
-    least-squares straight line's slope."""
+    given, a polynomial of DEGREE (2 or 3) is fitted and its derivative at
+    AT returned (e.g. AT = 0: the gradient at low lateral acceleration);
+    otherwise the least-squares straight line's slope. The tyres' own
+    curvature and the lateral load transfer on load-sensitive tyres add a
+    cubic term to the steer excess: a quadratic fitted over a range that
+    the cubic bends underestimates the slope at 0 (docs/manoeuvres.md)."""
     ay = np.asarray(lateral_acceleration_m_s2, float)
     excess = np.asarray(road_wheel_angle_rad, float) - wheelbase_m * np.asarray(curvature_1_m, float)
     keep = np.ones(ay.shape, bool) if max_lateral_acceleration_m_s2 is None else \
         np.abs(ay) <= max_lateral_acceleration_m_s2
-    need = 2 if at_m_s2 is None else 3
+    if degree not in (2, 3):
+        raise ValueError(f"understeer gradient: fit degree {degree}: expected 2 or 3")
+    need = 2 if at_m_s2 is None else degree + 1
     if keep.sum() < need:
         raise ValueError(f"understeer gradient: need at least {need} steady-state points in the range")
     if at_m_s2 is None:
         return float(np.polyfit(ay[keep], excess[keep], 1)[0])
-    c2, c1, _ = np.polyfit(ay[keep], excess[keep], 2)
-    return float(c1 + 2 * c2 * at_m_s2)
+    c = np.polyfit(ay[keep], excess[keep], degree)
+    return float(np.polyval(np.polyder(c), at_m_s2))
 
 
 def steady_value(t, y, t_from_s, t_to_s=None):
@@ -199,42 +204,52 @@ SIDES = {"left": ("fl", "rl"), "right": ("fr", "rr")}
 
 def lift_signals(series: dict):
     """Per wheel, a boolean series 'off the ground by the criterion': the
-    wheel-lift height >= 50.8 mm where the FMU has a lift-height output
-    (``wheel_lift_height_<wheel>`` or ``lift_height_<wheel>``, m), else the
-    normal load at zero (a wheel with no load is off the ground; the height
-    is then unknown, so this is the lift-off, not yet the 2-in criterion).
-    Returns ({wheel: bool array}, 'height' or 'normal_load')."""
-    out, how = {}, "height"
-    for w in ("fl", "fr", "rl", "rr"):
-        for name in (f"wheel_lift_height_{w}", f"lift_height_{w}"):
-            if name in series:
-                out[w] = np.asarray(series[name], float) >= NHTSA_TWO_WHEEL_LIFT_M
-                break
-    if len(out) < 4:
-        how = "normal_load"
-        out = {w: np.asarray(series[f"normal_load_{w}"], float) <= 0.0 for w in ("fl", "fr", "rl", "rr")}
-    return out, how
+    FMU's own lift height ``wheel_lift_<wheel>`` (m, the height of the
+    tyre's contact point above the road, 0 on the ground) at least 50.8 mm.
+    An FMU older than those outputs is judged by the normal load at zero
+    (a wheel with no load is off the ground, its height unknown: the
+    lift-off, not the 2-in criterion). Returns ({wheel: bool array},
+    'height' or 'normal_load')."""
+    wheels = ("fl", "fr", "rl", "rr")
+    if all(f"wheel_lift_{w}" in series for w in wheels):
+        return {w: np.asarray(series[f"wheel_lift_{w}"], float) >= NHTSA_TWO_WHEEL_LIFT_M for w in wheels}, "height"
+    return {w: np.asarray(series[f"normal_load_{w}"], float) <= 0.0 for w in wheels}, "normal_load"
 
 
 def two_wheel_lift(series: dict):
-    """NHTSA two-wheel lift: the first time both wheels of one side are off
-    the ground together (by :func:`lift_signals`), and which side; the
-    total time with a side lifted. {'lift': bool, 'time_s', 'side',
-    'duration_s', 'criterion'}."""
+    """NHTSA two-wheel lift: the first time both wheels of one side are at
+    least 50.8 mm off the ground together (by :func:`lift_signals`), which
+    side, and the total time with a side lifted. Where the series carries
+    the FMU's own flag ``two_wheel_lift`` (the same criterion, evaluated in
+    the model at every step), the lift and its first time are the flag's
+    and ``flag_agrees`` says whether the heights give the same first
+    sample. {'lift': bool, 'time_s', 'side', 'duration_s', 'criterion',
+    'flag_agrees'}."""
     t = np.asarray(series["time"], float)
     lifted, how = lift_signals(series)
     best = None
-    duration = 0.0
     dt = np.diff(t, prepend=t[0])
+    any_side = np.zeros(t.shape, bool)
     for side, (a, b) in SIDES.items():
         both = lifted[a] & lifted[b]
-        duration += float(np.sum(dt[both]))
+        any_side |= both
         if both.any():
             k = int(np.argmax(both))
             if best is None or t[k] < best[0]:
                 best = (float(t[k]), side)
-    return {"lift": best is not None, "time_s": best[0] if best else math.nan,
-            "side": best[1] if best else "", "duration_s": duration, "criterion": how}
+    out = {"lift": best is not None, "time_s": best[0] if best else math.nan,
+           "side": best[1] if best else "", "duration_s": float(np.sum(dt[any_side])), "criterion": how,
+           "flag_agrees": None}
+    if "two_wheel_lift" in series:
+        flag = np.asarray(series["two_wheel_lift"]) != 0
+        out["criterion"] = "FMU two_wheel_lift" + (" and wheel_lift heights" if how == "height" else "")
+        out["flag_agrees"] = bool(np.array_equal(flag, any_side)) if how == "height" else None
+        out["lift"] = bool(flag.any())
+        out["time_s"] = float(t[int(np.argmax(flag))]) if flag.any() else math.nan
+        out["duration_s"] = float(np.sum(dt[flag]))
+        if not out["lift"]:
+            out["side"] = ""
+    return out
 
 
 def fishhook_steering(t, amplitude_rad, rate_rad_s, reverse_at_s, hold_s=3.0, start_s=0.0):

@@ -98,7 +98,7 @@ def _steady_point(r, L):
             "completed": not r.outcome.ended_early}
 
 
-def _gradients(out: Outcome, pts, L, low_g):
+def _gradients(out: Outcome, pts, L, low_g, degree=2):
     ok = [p for p in pts if p["completed"]]
     ay = np.array([p["lateral_acceleration_m_s2"] for p in ok])
     if len(ok) < 2:
@@ -108,7 +108,8 @@ def _gradients(out: Outcome, pts, L, low_g):
     k = np.array([p["curvature_1_m"] for p in ok])
     sw = np.array([p["steering_wheel_angle_rad"] for p in ok])
     low = np.abs(ay) <= low_g * G
-    U = mm.understeer_gradient(ay, d, k, L, low_g * G, at_m_s2=0.0) if low.sum() >= 3 else math.nan
+    U = mm.understeer_gradient(ay, d, k, L, low_g * G, at_m_s2=0.0, degree=degree) \
+        if low.sum() >= degree + 1 else math.nan
     U_lin = mm.understeer_gradient(ay, d, k, L, low_g * G) if low.sum() >= 2 else math.nan
 
     def slope(values):  # deg/g over the linear range
@@ -117,7 +118,7 @@ def _gradients(out: Outcome, pts, L, low_g):
 
     rng = f"(a_y <= {low_g:g} g)"
     out.metrics += [
-        (f"understeer gradient at 0 g (local, quadratic fit {rng})", U / DEG * G, "deg/g"),
+        (f"understeer gradient at 0 g (local, {('quadratic', 'cubic')[degree - 2]} fit {rng})", U / DEG * G, "deg/g"),
         (f"understeer gradient, straight-line fit {rng}", U_lin / DEG * G, "deg/g"),
         (f"roll gradient {rng}", slope([p["roll_angle_rad"] for p in ok]), "deg/g"),
         (f"sideslip gradient {rng}", slope([p["sideslip_angle_rad"] for p in ok]), "deg/g"),
@@ -165,7 +166,8 @@ def iso4138_constant_radius(inst, settings: dict) -> Outcome:
         out.runs.append((f"{g:g} g", r.series))
     out.table = pts
     if len(levels) > 1:
-        _gradients(out, pts, vehicle(inst, settings.get("start_values", {}))["wheelbase_m"], low_g)
+        _gradients(out, pts, vehicle(inst, settings.get("start_values", {}))["wheelbase_m"], low_g,
+                   int(settings.get("fit_degree", 2)))
     return out
 
 
@@ -389,7 +391,8 @@ def nhtsa_fishhook(inst, settings: dict) -> Outcome:
         lift = mm.two_wheel_lift(r.series)
         out.table.append({"speed_kmh": kmh, "two_wheel_lift": lift["lift"], "lift_time_s": lift["time_s"],
                           "lift_side": lift["side"], "lift_duration_s": lift["duration_s"],
-                          "criterion": lift["criterion"], "reverse_at_s": steer.reverse_at,
+                          "criterion": lift["criterion"], "flag_agrees": lift["flag_agrees"],
+                          "reverse_at_s": steer.reverse_at,
                           "peak_roll_angle_deg": float(np.max(np.abs(r.series["roll_angle"]))) / DEG,
                           "outcome": r.outcome.describe()})
         out.runs.append((f"{kmh:g} km/h", r.series))
@@ -399,7 +402,9 @@ def nhtsa_fishhook(inst, settings: dict) -> Outcome:
     crit = {row["criterion"] for row in out.table}
     if crit == {"normal_load"}:
         out.notes.append("two-wheel lift judged by both normal loads of one side at zero: this FMU has no "
-                         "wheel-lift-height output for the 50.8 mm criterion")
+                         "wheel_lift_<wheel> outputs for the 50.8 mm criterion")
+    if any(row.get("flag_agrees") is False for row in out.table):
+        out.notes.append("the FMU's two_wheel_lift flag and its wheel_lift heights disagree in some run")
     return out
 
 

@@ -38,6 +38,13 @@ def test_understeer_gradient_recovers_the_linear_law():
     quad = L * kappa_r + U * ay + 3e-4 * ay ** 2
     assert mm.understeer_gradient(ay, quad, kappa_r, L, at_m_s2=0.0) == pytest.approx(U, rel=1e-9)
     assert mm.understeer_gradient(ay, quad, kappa_r, L, at_m_s2=2.0) == pytest.approx(U + 1.2e-3, rel=1e-9)
+    # a cubic law (tyre curvature, load transfer): the cubic fit is exact, the quadratic's
+    # slope at 0 is biased low, as docs/manoeuvres.md says
+    cub = L * kappa_r + U * ay + 4e-5 * ay ** 3
+    assert mm.understeer_gradient(ay, cub, kappa_r, L, at_m_s2=0.0, degree=3) == pytest.approx(U, rel=1e-9)
+    assert mm.understeer_gradient(ay, cub, kappa_r, L, at_m_s2=0.0) < 0.99 * U
+    with pytest.raises(ValueError, match="degree 4"):
+        mm.understeer_gradient(ay, cub, kappa_r, L, at_m_s2=0.0, degree=4)
 
 
 def test_step_response_of_a_first_order_lag():
@@ -143,15 +150,24 @@ def test_two_wheel_lift_needs_both_wheels_of_one_side():
     got = mm.two_wheel_lift(s)
     assert got["lift"] and got["side"] == "left" and got["time_s"] == pytest.approx(1.2)
     assert got["duration_s"] == pytest.approx(0.8, abs=2e-3)
-    # with lift heights the 50.8 mm criterion decides, not the loads
+    # with the FMU's lift heights the 50.8 mm criterion decides, not the loads
     for w in ("fl", "fr", "rl", "rr"):
-        s[f"wheel_lift_height_{w}"] = np.zeros_like(t)
-    s["wheel_lift_height_fr"][t >= 1.5] = 0.06
-    s["wheel_lift_height_rr"][t >= 1.6] = 0.0508
-    s["wheel_lift_height_fl"][t >= 1.0] = 0.05   # one side below 2 in: no lift
-    s["wheel_lift_height_rl"][t >= 1.0] = 0.05
+        s[f"wheel_lift_{w}"] = np.zeros_like(t)
+    s["wheel_lift_fr"][t >= 1.5] = 0.06
+    s["wheel_lift_rr"][t >= 1.6] = 0.0508
+    s["wheel_lift_fl"][t >= 1.0] = 0.05   # one side below 2 in: no lift
+    s["wheel_lift_rl"][t >= 1.0] = 0.05
     got = mm.two_wheel_lift(s)
     assert got["criterion"] == "height" and got["side"] == "right" and got["time_s"] == pytest.approx(1.6)
+    assert got["duration_s"] == pytest.approx(0.4, abs=2e-3)
+    # the FMU's own flag, when recorded, is the verdict; checked against the heights
+    s["two_wheel_lift"] = (t >= 1.6).astype(np.int32)
+    got = mm.two_wheel_lift(s)
+    assert got["lift"] and got["time_s"] == pytest.approx(1.6) and got["flag_agrees"] is True
+    assert got["criterion"].startswith("FMU two_wheel_lift")
+    s["two_wheel_lift"][:] = 0
+    got = mm.two_wheel_lift(s)
+    assert not got["lift"] and got["flag_agrees"] is False
 
 
 def test_lane_change_track_follows_the_standards_widths():

@@ -42,40 +42,44 @@ def axle_stiffness():
     return {k: float(v) for k, v in (line.split() for line in out.stdout.splitlines() if line.strip())}
 
 
-def bicycle_understeer_gradient(st, wheelbase_m):
+def bicycle_understeer_gradient(st, lf_m, lr_m):
     """Steady turn of a rigid two-axle vehicle, small angles: each axle's
-    lateral force acts a pneumatic trail t behind its axle, the moments
+    lateral force acts a pneumatic trail t behind its axle, the yaw moments
     about the centre of gravity balance, the forces sum to m a_y:
         F_f (a - t_f) = F_r (b + t_r),  F_f + F_r = m a_y,
-    with a, b the centre of gravity's distances from the axles (from the
-    static axle loads W_f, W_r: a = L W_r / W), and alpha = F / C per axle.
-    delta - L / R = alpha_f - alpha_r, so
-        U = m [(b + t_r) / C_f - (a - t_f) / C_r] / (L + t_r - t_f)."""
+    and alpha = F / C per axle, C at the static axle load W_f, W_r (the
+    wheels' masses at their axles). delta - L / R = alpha_f - alpha_r, so
+        U = m [(b + t_r) / C_f - (a - t_f) / C_r] / (L + t_r - t_f).
+    a, b are where the model's yaw equation takes its moments (paper eqs.
+    14, 17: the whole mass m accelerated at the sprung body's centre of
+    gravity, l_f and l_r of Table 1), not the centre of gravity the static
+    axle loads give (the wheels' 2 x 50 kg per axle at the axles puts it
+    0.026 m further back on the paper's vehicle): with those the formula
+    gives 1.33 deg/g, 14 % below the FMU (docs/manoeuvres.md)."""
     Wf = st["static_load_fl_n"] + st["static_load_fr_n"]
     Wr = st["static_load_rl_n"] + st["static_load_rr_n"]
     Cf = st["cornering_stiffness_fl_n_rad"] + st["cornering_stiffness_fr_n_rad"]
     Cr = st["cornering_stiffness_rl_n_rad"] + st["cornering_stiffness_rr_n_rad"]
     tf = st["aligning_stiffness_fl_nm_rad"] / st["cornering_stiffness_fl_n_rad"]
     tr = st["aligning_stiffness_rl_nm_rad"] / st["cornering_stiffness_rl_n_rad"]
-    L = wheelbase_m
-    W = Wf + Wr
-    a, b = L * Wr / W, L * Wf / W
-    m = W / G
+    a, b = lf_m, lr_m
+    L = a + b
+    m = (Wf + Wr) / G
     return m * ((b + tr) / Cf - (a - tf) / Cr) / (L + tr - tf)
 
 
 def test_iso4138_understeer_gradient_at_low_lateral_acceleration_is_the_bicycle_models(inst):
     from study.manoeuvres.runs import iso4138_constant_radius, vehicle
-    # ISO 4138's preferred 100 m radius: small steer angles, as the bicycle model assumes
-    out = iso4138_constant_radius(inst, {"radius_m": 100.0, "lateral_accelerations_g": [0.04, 0.07, 0.1, 0.13, 0.16],
-                                         "hold_s": 20.0, "linear_range_g": 0.16})
+    # ISO 4138's preferred 100 m radius (small steer angles, as the bicycle model assumes), at
+    # 0.01-0.06 g: the local gradient at 0 g from a cubic fit, since the tyres' curvature and the
+    # load transfer bend the steer excess cubically (a quadratic over 0.04-0.16 g reads 8 % low)
+    out = iso4138_constant_radius(inst, {"radius_m": 100.0, "lateral_accelerations_g": [0.01, 0.02, 0.03, 0.04, 0.05, 0.06],
+                                         "hold_s": 25.0, "linear_range_g": 0.06, "fit_degree": 3})
     assert all(p["completed"] for p in out.table), out.table
     U = out.extra["understeer_gradient_rad_m_s2"]
-    expected = bicycle_understeer_gradient(axle_stiffness(), vehicle(inst, {})["wheelbase_m"])
-    # Issue 23 asks 3 %; the FMU sits 5-6 % above this bicycle model (docs/manoeuvres.md,
-    # "Understeer gradient against the bicycle model"): the tolerance is 7 % until the
-    # missing first-order term is found. Without the trails the bicycle model is 15 % lower.
-    assert U == pytest.approx(expected, rel=0.07), (U, expected)
+    veh = vehicle(inst, {})
+    expected = bicycle_understeer_gradient(axle_stiffness(), veh["lf_m"], veh["lr_m"])
+    assert U == pytest.approx(expected, rel=0.03), (U, expected)
 
 
 def test_path_driver_keeps_a_circle_within_0_1_m_at_0_3_g(inst):
