@@ -33,6 +33,18 @@ preview loop (natural frequency sqrt(2)/T = 1.4 rad/s: the ideal-vehicle
 loop s^3 + (2/T) s^2 + (2/T^2) s + 2/(T^2 T_i) is stable for T_i > T/2).
 T_i is this project's choice, not a published value.
 
+Two options (off by default, PREVIEW_POINTS = 1 and predict_delay = False):
+MacAdam's preview window (MacAdam 1980, J. Dyn. Sys. Meas. Control 102,
+"Application of an optimal preview control for simulation of closed-loop
+automobile driving"; IEEE SMC 11, 1981): PREVIEW_POINTS path points d_k =
+u T k / N ahead, the curvature the least-squares fit of the arc's lateral
+offsets kappa d_k^2 / 2 to theirs, kappa = 2 sum(y_k d_k^2) / sum(d_k^4)
+(the single point's 2 y_Q / d^2 for N = 1); and a look-ahead over the
+driver's own dead time (reaction delay plus lag): the path seen from where
+the present course and yaw rate take the vehicle by then. Measured on the
+ISO 3888-2 track (docs/manoeuvres.md) neither raises the highest speed
+passed: the limit there is the centre line's curvature, not the preview law.
+
 Speed: the FMU's own speed governor (a PI on drive torque, parameters
 powertrain.speed_gain and powertrain.speed_integral_gain) holds the set
 speed; :func:`speed_control_start_values` sets its gains for a 1 s time
@@ -49,6 +61,7 @@ import numpy as np
 from .driver import NEUROMUSCULAR_LAG_S, PREVIEW_TIME_S, REACTION_DELAY_S, preview_driver_for
 
 TRIM_TIME_S = 4.0
+PREVIEW_POINTS = 1
 SPEED_TIME_CONSTANT_S = 1.0
 SPEED_INTEGRAL_TIME_S = 2.0
 
@@ -88,6 +101,11 @@ class Path:
             s = min(max(s, 0.0), self.length)
         return float(np.interp(s, self.s, self.x)), float(np.interp(s, self.s, self.y))
 
+    def points_at(self, s: np.ndarray):
+        """(x, y) arrays of the path points at arc lengths S (m)."""
+        s = np.mod(s, self.length) if self.closed else np.clip(s, 0.0, self.length)
+        return np.interp(s, self.s, self.x), np.interp(s, self.s, self.y)
+
     def closest(self, px: float, py: float, window: int = 400):
         """(arc length, signed cross-track error, + left of the path) of the
         closest point, searched from the last one forward and back."""
@@ -123,6 +141,8 @@ class PathDriver:
     neuromuscular_lag_s: float = NEUROMUSCULAR_LAG_S
     trim_time_s: float = TRIM_TIME_S
     max_angle_rad: float = math.inf
+    preview_points: int = PREVIEW_POINTS
+    predict_delay: bool = False
     log: dict = field(default_factory=dict)
 
     def start(self, index: dict, h: float):
@@ -136,6 +156,13 @@ class PathDriver:
         self.angle = 0.0
         self.trim = 0.0
         self.preview_m = self.speed_m_s * self.preview_time_s
+        n_pts = max(int(self.preview_points), 1)
+        # the window's preview distances d_k = u T k / N, k = 1..N, and the
+        # least-squares weights of the constant-curvature response y = kappa d^2 / 2
+        self.window_m = self.preview_m * np.arange(1, n_pts + 1) / n_pts
+        self.iyr = index["yaw_rate"]
+        # the dead time the driver looks ahead over: the reaction delay and the lag
+        self.lead_s = (self.reaction_delay_s + self.neuromuscular_lag_s) if self.predict_delay else 0.0
         self.alpha = h / (self.neuromuscular_lag_s + h)
         self.max_seen = 0.0
         self.max_error = 0.0
@@ -147,10 +174,27 @@ class PathDriver:
         chi = psi + math.atan2(y[self.ivy], y[self.ivx]) if y[self.ivx] > 0.1 else psi
         s_c, e = self.path.closest(px, py)
         self.errors.append(e)
-        qx, qy = self.path.point_at(s_c + self.preview_m)
+        if self.lead_s > 0.0:
+            # where the vehicle will be when today's decision acts: along its
+            # present course, turning at its present yaw rate (a circular arc)
+            speed = math.hypot(y[self.ivx], y[self.ivy])
+            turn = y[self.iyr] * self.lead_s
+            arc = speed * self.lead_s
+            chord = arc * (math.sin(0.5 * turn) / (0.5 * turn) if abs(turn) > 1e-9 else 1.0)
+            px, py = px + chord * math.cos(chi + 0.5 * turn), py + chord * math.sin(chi + 0.5 * turn)
+            chi += turn
+            s_c += arc
+        cos_c, sin_c = math.cos(chi), math.sin(chi)
+        # MacAdam's preview window: the curvature whose arc from P along the
+        # course best meets the path points over the window, least squares:
+        # kappa = 2 sum(y_k d_k^2) / sum(d_k^4), y_k the lateral coordinate of
+        # the path point d_k ahead in the course frame, |Q_k - P| for d_k
+        qx, qy = self.path.points_at(s_c + self.window_m)
         dx, dy = qx - px, qy - py
-        yq = -math.sin(chi) * dx + math.cos(chi) * dy
-        kappa = 2.0 * yq / max(dx * dx + dy * dy, 1e-6)
+        yq = -sin_c * dx + cos_c * dy
+        dist2 = np.maximum(dx * dx + dy * dy, 1e-6)
+        num, den = float(np.dot(yq, dist2)), float(np.dot(dist2, dist2))
+        kappa = 2.0 * num / max(den, 1e-12)
         g = self.curvature_gain_per_rad
         self.trim -= self.h * 2.0 * e / (self.preview_m ** 2 * g * self.trim_time_s)
         want = kappa / g + self.trim

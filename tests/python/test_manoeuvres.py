@@ -83,10 +83,12 @@ def test_iso4138_understeer_gradient_at_low_lateral_acceleration_is_the_bicycle_
 
 
 def test_path_driver_keeps_a_circle_within_0_1_m_at_0_3_g(inst):
+    from avfmu import vehicles
     from avfmu.path_driver import Path, path_driver_for, speed_control_start_values
     from avfmu.simulate import Case, run
     R = 40.0
-    sv = {"initial_speed": math.sqrt(0.3 * G * R), "scheduled_shot_enabled": False}
+    # the engineering vehicle, as issue 23 asks (the paper's vehicle is run by the command)
+    sv = dict(vehicles.load("engineering"), initial_speed=math.sqrt(0.3 * G * R), scheduled_shot_enabled=False)
     sv.update(speed_control_start_values(inst, sv))
     drv = path_driver_for(inst, sv, Path.circle(R))
     r = run(inst, Case(sv, name="circle", duration_s=25.0, step_s=1e-3, driver=drv))
@@ -105,8 +107,9 @@ def test_path_driver_keeps_a_circle_within_0_1_m_at_0_3_g(inst):
 
 
 def test_path_driver_completes_the_iso3888_2_track_at_30_kmh_without_cone_contact(inst):
+    from avfmu import vehicles
     from study.manoeuvres.runs import lane_change_run
-    r, drv, track, hit, missed, _ = lane_change_run(inst, {}, 30.0, 2.3)
+    r, drv, track, hit, missed, _ = lane_change_run(inst, {"start_values": vehicles.load("engineering")}, 30.0, 2.3)
     assert r.outcome.kind == "completed", r.outcome.describe()
     assert hit == [] and missed == []
     # the run went through the side lane: the lateral offset is the track's
