@@ -59,6 +59,9 @@ def parser():
     p.add_argument("--scenario", type=Path, action="append", default=[], metavar="FILE",
                    help="also run this manoeuvre scenario file (repeatable)")
     p.add_argument("--list", action="store_true", help="list the built-in scenarios and exit")
+    p.add_argument("--vehicle", default="paper,engineering", metavar="LIST",
+                   help="vehicles to run each scenario on, comma-separated names of vehicles/ or parameter files "
+                        "(default: paper,engineering); a scenario's own [start_values] apply on top")
     p.add_argument("--dpi", type=int, default=100, help="figure resolution (default: 100)")
     return p
 
@@ -111,6 +114,14 @@ def main(argv=None) -> int:
     except ManoeuvreError as e:
         print(f"study manoeuvres: error: {e}", file=sys.stderr)
         return EXIT_SCENARIO
+    from avfmu import parameter_file, vehicles
+    names = [v.strip() for v in a.vehicle.split(",") if v.strip()]
+    if not names:
+        p.error("--vehicle: expected at least one vehicle")
+    try:
+        fleet = [(vehicles.label(v), vehicles.load(v)) for v in names]
+    except (parameter_file.ParameterFileError, OSError) as e:
+        p.error(f"--vehicle: {e}")
     fmu = open_fmu(a.fmu)
     if fmu is None:
         return EXIT_FMU
@@ -118,39 +129,56 @@ def main(argv=None) -> int:
     from . import figures
     inst = fmu.instance("manoeuvres")
     results, early, md = [], False, []
+    summary = {}          # (scenario, metric label, unit) -> {vehicle: value}
     try:
         for sc in scenarios:
-            t0 = time.perf_counter()
             bad = [k for k in sc.get("start_values", {}) if k not in fmu.vars]
             if bad:
                 print(f"study manoeuvres: error: {sc['path']}: [start_values]: not FMU variables: {', '.join(bad)}",
                       file=sys.stderr)
                 return EXIT_SCENARIO
-            out = MANOEUVRES[sc["manoeuvre"]](inst, sc)
-            fig = figures.draw(out, a.out / f"{sc['name']}.png", a.dpi)
-            print(f"== {sc['name']}: {out.title} [{time.perf_counter() - t0:.1f} s]")
-            md.append(f"## {sc['name']}: {out.title}\n")
-            md.append("| metric | value |\n|---|---|")
-            for label, v, unit in out.metrics:
-                print(f"  {label}: {_fmt(v, unit)}")
-                md.append(f"| {label} | {_fmt(v, unit)} |")
-            for row in out.table:
-                if "outcome" in row and row["outcome"] != "completed":
-                    early = True
-                shown = {k: (v.split(":")[0] if k == "outcome" else v) for k, v in row.items() if k != "completed"}
-                cells = ", ".join(f"{k} {_fmt(v, '')}" for k, v in shown.items())
-                print(f"    run: {cells}")
-            for n in out.notes:
-                print(f"  note: {n}")
-                md.append(f"\nnote: {n}")
-            md.append(f"\n![{sc['name']}]({fig.name})\n")
-            results.append({"name": sc["name"], "manoeuvre": sc["manoeuvre"], "title": out.title,
-                            "metrics": [[lbl, v, u] for lbl, v, u in out.metrics], "runs": out.table,
-                            "notes": out.notes})
+            for veh, veh_values in fleet:
+                t0 = time.perf_counter()
+                run_sc = dict(sc, start_values={**veh_values, **sc.get("start_values", {})})
+                out = MANOEUVRES[sc["manoeuvre"]](inst, run_sc)
+                fig = figures.draw(out, a.out / f"{sc['name']}-{veh}.png", a.dpi)
+                print(f"== {sc['name']} [{veh}]: {out.title} [{time.perf_counter() - t0:.1f} s]")
+                md.append(f"## {sc['name']} [{veh}]: {out.title}\n")
+                md.append("| metric | value |\n|---|---|")
+                for label, v, unit in out.metrics:
+                    print(f"  {label}: {_fmt(v, unit)}")
+                    md.append(f"| {label} | {_fmt(v, unit)} |")
+                    summary.setdefault((sc["name"], label, unit), {})[veh] = v
+                for row in out.table:
+                    if "outcome" in row and row["outcome"] != "completed":
+                        early = True
+                    shown = {k: (v.split(":")[0] if k == "outcome" else v) for k, v in row.items() if k != "completed"}
+                    cells = ", ".join(f"{k} {_fmt(v, '')}" for k, v in shown.items())
+                    print(f"    run: {cells}")
+                for n in out.notes:
+                    print(f"  note: {n}")
+                    md.append(f"\nnote: {n}")
+                md.append(f"\n![{sc['name']} [{veh}]]({fig.name})\n")
+                results.append({"name": sc["name"], "vehicle": veh, "manoeuvre": sc["manoeuvre"], "title": out.title,
+                                "metrics": [[lbl, v, u] for lbl, v, u in out.metrics], "runs": out.table,
+                                "notes": out.notes})
     finally:
         inst.close()
         fmu.close()
-    (a.out / "metrics.md").write_text("# Manoeuvre metrics (`python -m study manoeuvres`)\n\n" + "\n".join(md) + "\n")
+    table = report_table(summary, [v for v, _ in fleet])
+    print("\n== report: every standard's metrics per vehicle\n" + table)
+    (a.out / "metrics.md").write_text("# Manoeuvre metrics (`python -m study manoeuvres`)\n\n## Report\n\n" + table
+                                      + "\n\n" + "\n".join(md) + "\n")
     (a.out / "metrics.json").write_text(json.dumps(_jsonable(results), indent=1))
     print(f"wrote metrics.md, metrics.json and {len(results)} figures to {a.out.resolve()}")
     return EXIT_ENDED_EARLY if early else EXIT_OK
+
+
+def report_table(summary: dict, vehicles: list) -> str:
+    """One markdown table: a row per (scenario, metric), a column per vehicle."""
+    lines = ["| manoeuvre | metric | " + " | ".join(vehicles) + " |",
+             "|---|---|" + "---|" * len(vehicles)]
+    for (name, label, unit), vals in summary.items():
+        cells = [_fmt(vals[v], unit) if v in vals else "-" for v in vehicles]
+        lines.append(f"| {name} | {label} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)

@@ -160,8 +160,10 @@ def iso4138_constant_radius(inst, settings: dict) -> Outcome:
             after = t_e >= fire[0]
             p["max_abs_path_error_before_shot_m"] = float(np.max(np.abs(e[before]))) if before.any() else math.nan
             p["max_abs_path_error_after_shot_m"] = float(np.max(np.abs(e[after]))) if after.any() else math.nan
-            out.metrics.append((f"{g:g} g: largest path error after the shot at {fire[0]:g} s (1 s before: "
-                                f"{p['max_abs_path_error_before_shot_m']:.3f} m)", p["max_abs_path_error_after_shot_m"], "m"))
+            out.metrics += [(f"{g:g} g: largest path error in the 1 s before the shot at {fire[0]:g} s",
+                             p["max_abs_path_error_before_shot_m"], "m"),
+                            (f"{g:g} g: largest path error after the shot", p["max_abs_path_error_after_shot_m"], "m"),
+                            (f"{g:g} g: outcome", r.outcome.describe().split(":")[0], "")]
         pts.append(p)
         out.runs.append((f"{g:g} g", r.series))
     out.table = pts

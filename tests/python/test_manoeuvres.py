@@ -139,13 +139,16 @@ def test_manoeuvres_command_prints_the_metrics_and_writes_figures(fmu, tmp_path)
     assert lst.returncode == 0 and "iso3888-2" in lst.stdout and "nhtsa-fishhook" in lst.stdout
     bad = run("--cases", "no-such")
     assert bad.returncode == 2 and "unknown scenario" in bad.stderr
-    p = run("--cases", "iso7401-step,nhtsa-fishhook", "--out", str(tmp_path))
+    p = run("--cases", "iso7401-step,nhtsa-fishhook", "--vehicle", "paper", "--out", str(tmp_path))
     # the fishhook tips this vehicle over: the run is marked early (exit 1), the metrics still printed
     assert p.returncode in (0, 1), p.stderr
-    for text in ("response time T_R90", "overshoot", "peak response time", "two-wheel lift"):
+    for text in ("response time T_R90", "overshoot", "peak response time", "two-wheel lift",
+                 "criterion FMU two_wheel_lift and wheel_lift heights", "| iso7401-step | yaw rate: overshoot |"):
         assert text in p.stdout
-    assert (tmp_path / "iso7401-step.png").stat().st_size > 10_000
-    assert (tmp_path / "nhtsa-fishhook.png").is_file() and (tmp_path / "metrics.md").is_file()
+    assert "flag_agrees no" not in p.stdout
+    assert (tmp_path / "iso7401-step-paper.png").stat().st_size > 10_000
+    assert (tmp_path / "nhtsa-fishhook-paper.png").is_file() and (tmp_path / "metrics.md").is_file()
+    assert run("--vehicle", "tank", "--cases", "3").returncode == 2
     bad_file = tmp_path / "bad.toml"
     bad_file.write_text('manoeuvre = "moose-test"\n')
     b = run("--scenario", str(bad_file), "--out", str(tmp_path))
