@@ -30,7 +30,7 @@ from avfmu.path_driver import Path, path_driver_for, speed_control_start_values
 from avfmu.simulate import Case, run
 
 from . import metrics as mm
-from .track import LaneChangeTrack, cone_contacts, missed_gates
+from .track import LaneChangeTrack, cone_contacts, missed_gates, smoothest_line
 
 DEG = math.pi / 180.0
 G = mm.G_M_S2
@@ -40,6 +40,7 @@ FMVSS126_MAX_DEG = 270.0      # S7.9: the sine-with-dwell amplitude cap
 FISHHOOK_RATE_DEG_S = 720.0   # NHTSA fishhook steering rate
 FISHHOOK_ROLL_RATE_DEG_S = 1.5  # roll-rate feedback: reverse when the roll rate falls to this
 FISHHOOK_MULTIPLIER = 6.5
+LINE_MARGIN_M = 0.1           # ISO 3888-2 driver line: each corner this far inside the lane limits
 
 
 @dataclass
@@ -253,17 +254,24 @@ def lane_change_run(inst, settings: dict, speed_kmh: float, vehicle_width_m: flo
     """One run through the ISO 3888-2 track at SPEED under the path driver;
     (result, driver, track, cones touched, gates missed)."""
     track = LaneChangeTrack(vehicle_width_m, start_x_m=float(settings.get("lead_in_m", 60.0)))
-    px, py = track.centre_path(lead_in_m=track.start_x_m + 5.0)
     v = speed_kmh / 3.6
     sv = _base(inst, settings, v)
+    veh = vehicle(inst, sv)
+    front = veh["lf_m"] + float(settings.get("front_overhang_m", veh["tyre_radius_m"]))
+    rear = veh["lr_m"] + float(settings.get("rear_overhang_m", veh["tyre_radius_m"]))
+    line = settings.get("line", "centre")
+    if line == "smoothest":
+        px, py = smoothest_line(track, front, rear, float(settings.get("line_margin_m", LINE_MARGIN_M)),
+                                lead_in_m=track.start_x_m + 5.0)
+    elif line == "centre":
+        px, py = track.centre_path(lead_in_m=track.start_x_m + 5.0)
+    else:
+        raise ValueError(f"line {line!r}: expected 'smoothest' or 'centre'")
     drv = path_driver_for(inst, sv, Path(px, py), **settings.get("driver", {}))
     dur = (track.end_x_m + 25.0) / v
     r = run(inst, Case(sv, name=f"lane-change-{speed_kmh:g}kmh", duration_s=dur, step_s=1e-3, driver=drv,
                        fire_times_s=_fire(settings)))
     s = r.series
-    veh = vehicle(inst, sv)
-    front = veh["lf_m"] + float(settings.get("front_overhang_m", veh["tyre_radius_m"]))
-    rear = veh["lr_m"] + float(settings.get("rear_overhang_m", veh["tyre_radius_m"]))
     hit = cone_contacts(track, s["longitudinal_position"], s["lateral_displacement"], s["yaw_angle"], front, rear)
     missed = missed_gates(track, s["longitudinal_position"], s["lateral_displacement"])
     return r, drv, track, hit, missed, (front, rear)
@@ -277,11 +285,18 @@ def iso3888_2(inst, settings: dict) -> Outcome:
     speeds = settings.get("speeds_kmh", [40, 50, 60, 70])
     out = Outcome("iso3888-2", f"ISO 3888-2 double lane change, vehicle width {width:g} m")
     best = math.nan
+    # the least peak curvature any line through the gates needs (no steering-rate limit):
+    # at speed v no driver gets through with less than kappa v^2 of lateral acceleration
+    veh = vehicle(inst, settings.get("start_values", {}))
+    bx, by = smoothest_line(LaneChangeTrack(width), veh["lf_m"] + veh["tyre_radius_m"],
+                            veh["lr_m"] + veh["tyre_radius_m"], 0.0, curvature_rate_weight_m=0.0)
+    least_kappa = float(np.max(np.abs(np.gradient(np.gradient(by, bx), bx))))
     for kmh in speeds:
         r, drv, track, hit, missed, outline = lane_change_run(inst, settings, kmh, width)
         passed = not r.outcome.ended_early and not hit and not missed
         s = r.series
         out.table.append({"speed_kmh": kmh, "passed": passed, "cones_touched": len(hit), "gates_missed": len(missed),
+                          "least_line_lateral_acceleration_g": least_kappa * (kmh / 3.6) ** 2 / G,
                           "peak_lateral_acceleration_g": float(np.max(np.abs(s["lateral_acceleration"]))) / G,
                           "peak_steering_wheel_angle_deg": drv.max_seen / DEG,
                           "peak_roll_angle_deg": float(np.max(np.abs(s["roll_angle"]))) / DEG,
@@ -294,7 +309,8 @@ def iso3888_2(inst, settings: dict) -> Outcome:
         out.extra["outline"] = outline
     w1, w3, w5 = LaneChangeTrack(width).widths_m
     out.metrics += [("lane widths (sections 1, 3, 5)", f"{w1:.3f}, {w3:.3f}, {w5:.3f}", "m"),
-                    ("highest entry speed passed", best, "km/h")]
+                    ("highest entry speed passed", best, "km/h"),
+                    ("least peak curvature of any line through the gates (corners on the limits)", least_kappa, "1/m")]
     return out
 
 

@@ -31,6 +31,7 @@ SIDE_LANE_OFFSET_M = 1.0
 EXIT_MIN_WIDTH_M = 3.0
 CONE_RADIUS_M = 0.15       # base of a 500 mm road cone (about 0.3 m across); ISO asks 500 mm height
 CONES_PER_GATE_SIDE = 4    # cones along each side of each gate section (its two ends and between)
+MAX_LINE_HEADING_RAD = 0.35  # the driver line's constraints hold for headings up to this (20 deg)
 
 
 @dataclass
@@ -126,3 +127,82 @@ def missed_gates(track: LaneChangeTrack, x, y):
         elif not inside.any():
             out.append(j)
     return out
+
+
+def smoothest_line(track: LaneChangeTrack, length_front_m: float, length_rear_m: float, margin_m: float = 0.1,
+                   lead_in_m: float = 50.0, lead_out_m: float = 80.0, step_m: float = 0.5,
+                   curvature_rate_weight_m: float = 5.0):
+    """(x, y) of the line a test driver takes through TRACK: the centre of
+    gravity's path y(x) of least peak curvature (so least peak lateral
+    acceleration at a given speed) plus CURVATURE_RATE_WEIGHT times its
+    least peak change per metre (a steering rate a driver can give), with
+    every point of the vehicle's rectangle (LENGTH_FRONT ahead of the
+    centre, LENGTH_REAR behind, half the vehicle width to each side) at
+    least MARGIN inside the lane limits while it is within a gate's length,
+    on the entry lane's centre line before the track and on the exit lane's
+    after it.
+
+    Small angles: a point of a side l ahead of the centre sits at (x + l,
+    y + l y' +- b/2) (the sides sampled at the grid step), so every
+    constraint is linear in y; minimising max|y''| +
+    w max|y'''| is a linear programme (HiGHS, on a STEP grid). The margin
+    holds the sideslip's and the driver's tracking error's share."""
+    from scipy.optimize import linprog
+    from scipy.sparse import csr_matrix, diags, hstack, identity, vstack
+
+    x0 = track.start_x_m - 10.0
+    x1 = track.end_x_m + 10.0
+    x = np.arange(x0, x1 + step_m / 2, step_m)
+    n = x.size
+    hw = track.vehicle_width_m / 2
+    h = step_m
+    d1 = (diags([-np.ones(n - 1), np.ones(n - 1)], [0, 1], shape=(n - 1, n)) / h).tocsr()
+    d2 = diags([np.ones(n - 2), -2 * np.ones(n - 2), np.ones(n - 2)], [0, 1, 2], shape=(n - 2, n)) / h ** 2
+    d3 = diags([-np.ones(n - 3), 3 * np.ones(n - 3), -3 * np.ones(n - 3), np.ones(n - 3)], [0, 1, 2, 3],
+               shape=(n - 3, n)) / h ** 3
+    eye = identity(n, format="csr")
+    slope = vstack([d1, d1[-1]]).tocsr()          # slope at each point (forward difference)
+    rows, ub = [], []
+    for gx0, gx1, yr, yl in track.gates:
+        # points along the sides (corners included): a side may cross a gate's end cone
+        for lever in np.linspace(-length_rear_m, length_front_m, 2 + int((length_front_m + length_rear_m) / step_m)):
+            # a side's point sits +- (b/2) sin(psi) along the track from x + l: the gate's range is
+            # widened by that at headings up to MAX_LINE_HEADING_RAD, and by the cones' radius
+            reach = CONE_RADIUS_M + hw * math.sin(MAX_LINE_HEADING_RAD)
+            inside = np.nonzero((x + lever >= gx0 - reach) & (x + lever <= gx1 + reach))[0]
+            corner = (eye + lever * slope)[inside]
+            rows += [-corner, corner]     # y + l y' >= yr + b/2 + margin, and <= yl - b/2 - margin
+            ub += [np.full(inside.size, -(yr + hw + margin_m)), np.full(inside.size, yl - hw - margin_m)]
+    (_, _, r1, l1), _, (_, _, r5, l5) = track.gates
+    y1, y5 = (r1 + l1) / 2, (r5 + l5) / 2
+    fixed_in = np.nonzero(x <= track.start_x_m)[0]
+    fixed_out = np.arange(n - 3, n)
+    # variables: y (n), t (the peak curvature), q (the peak curvature change per metre)
+    a_y = vstack(rows).tocsr()
+
+    def zeros(r, c):
+        return csr_matrix((r, c))
+
+    ones2 = csr_matrix(np.ones((n - 2, 1)))
+    ones3 = csr_matrix(np.ones((n - 3, 1)))
+    a_ub = vstack([
+        hstack([a_y, zeros(a_y.shape[0], 2)]),
+        hstack([d2, -ones2, zeros(n - 2, 1)]),        # y'' <= t
+        hstack([-d2, -ones2, zeros(n - 2, 1)]),       # -y'' <= t
+        hstack([d3, zeros(n - 3, 1), -ones3]),        # |y'''| <= q
+        hstack([-d3, zeros(n - 3, 1), -ones3]),
+    ]).tocsr()
+    b_ub = np.concatenate(ub + [np.zeros(2 * (n - 2) + 2 * (n - 3))])
+    sel = np.concatenate([fixed_in, fixed_out])
+    a_eq = hstack([eye[sel], zeros(sel.size, 2)]).tocsr()
+    b_eq = np.concatenate([np.full(fixed_in.size, y1), np.full(fixed_out.size, y5)])
+    c = np.concatenate([np.zeros(n), [1.0, curvature_rate_weight_m]])
+    bounds = [(None, None)] * n + [(0, None)] * 2
+    res = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs")
+    if res.status != 0:
+        raise ValueError(f"no line through the ISO 3888-2 track with a {margin_m:g} m margin: {res.message}")
+    y = res.x[:n]
+    before = np.arange(x0 - lead_in_m, x0 - step_m / 2, step_m)
+    after = np.arange(x1 + step_m, x1 + lead_out_m, step_m)
+    return (np.concatenate([before, x, after]),
+            np.concatenate([np.full(before.size, y1), y, np.full(after.size, y5)]))

@@ -239,3 +239,22 @@ def test_iso8608_profile_seed_and_errors():
         kw = {"length_m": 100.0, **bad}
         with pytest.raises(ValueError):
             road.iso8608_profile(**kw)
+
+
+def test_least_curvature_line_clears_every_cone_and_needs_less_than_the_centre_line():
+    from study.manoeuvres.track import cone_contacts, missed_gates, smoothest_line
+    tr = LaneChangeTrack(2.3, start_x_m=20.0)
+    front, rear = 1.54, 2.70
+    x, y = smoothest_line(tr, front, rear, 0.03, lead_in_m=20.0, curvature_rate_weight_m=0.0)
+    psi = np.arctan(np.gradient(y, x))
+    assert np.max(np.abs(psi)) < 0.35
+    # the vehicle's rectangle along the line, heading along it: no cone, no lane missed
+    assert cone_contacts(tr, x, y, psi, front, rear) == [] and missed_gates(tr, x, y) == []
+    # straight on the entry lane before the track, and on the exit lane's centre line after it
+    (_, _, r1, l1), _, (_, _, r5, l5) = tr.gates
+    assert np.allclose(y[x <= tr.start_x_m], (r1 + l1) / 2) and y[-1] == pytest.approx((r5 + l5) / 2)
+    kappa = np.max(np.abs(np.gradient(np.gradient(y, x), x)))
+    cx, cy = tr.centre_path(lead_in_m=20.0)
+    assert kappa < 0.5 * np.max(np.abs(np.gradient(np.gradient(cy, cx), cx)))
+    with pytest.raises(ValueError, match="no line"):
+        smoothest_line(tr, front, rear, 0.5)      # wider than the entry lane's slack
