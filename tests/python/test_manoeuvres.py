@@ -82,7 +82,9 @@ def test_iso4138_understeer_gradient_at_low_lateral_acceleration_is_the_bicycle_
     assert U == pytest.approx(expected, rel=0.03), (U, expected)
 
 
-def test_path_driver_keeps_a_circle_within_0_1_m_at_0_3_g(inst):
+@pytest.mark.parametrize("law", [{}, {"preview_points": 10, "predict_delay": True}],
+                         ids=["single-point", "macadam-window-look-ahead"])
+def test_path_driver_keeps_a_circle_within_0_1_m_at_0_3_g(inst, law):
     from avfmu import vehicles
     from avfmu.path_driver import Path, path_driver_for, speed_control_start_values
     from avfmu.simulate import Case, run
@@ -90,7 +92,7 @@ def test_path_driver_keeps_a_circle_within_0_1_m_at_0_3_g(inst):
     # the engineering vehicle, as issue 23 asks (the paper's vehicle is run by the command)
     sv = dict(vehicles.load("engineering"), initial_speed=math.sqrt(0.3 * G * R), scheduled_shot_enabled=False)
     sv.update(speed_control_start_values(inst, sv))
-    drv = path_driver_for(inst, sv, Path.circle(R))
+    drv = path_driver_for(inst, sv, Path.circle(R), **law)
     r = run(inst, Case(sv, name="circle", duration_s=25.0, step_s=1e-3, driver=drv))
     assert r.outcome.kind == "completed", r.outcome.describe()
     t = r.series["time"][:-1]
