@@ -66,7 +66,7 @@ def cmd_run(a) -> int:
     sw = _load(a, fmu)
     output = Path(a.output) if a.output else Path(f"{sw.name}.parquet")
     r = run_sweep(sw, fmu, output, fmt=a.format, scheduler=a.scheduler, workers=a.workers,
-                  serial=a.serial, progress=not a.no_progress, retry_failed=a.retry_failed,
+                  serial=a.serial, processes=a.processes, progress=not a.no_progress, retry_failed=a.retry_failed,
                   flush_every=a.flush_every, limit=a.limit)
     where = "serial" if a.serial else (a.scheduler or "a LocalCluster")
     if r.run == 0 and r.skipped == r.total:
@@ -76,6 +76,10 @@ def cmd_run(a) -> int:
               f"({r.ok} completed, {r.failed} ended early) in {r.wall_s:.1f} s on {where} with {r.workers} "
               f"worker thread(s); after start-up {r.run_s:.1f} s: {r.rate:.2f} cases/s, "
               f"{r.rate / max(r.workers, 1):.2f} cases/s per worker")
+        if r.cpu_run_s:
+            print(f"sweep '{sw.name}': process-tree CPU (this process, scheduler, workers): "
+                  f"{r.cpu_startup_s:.3f} s starting, {r.cpu_run_s:.3f} s running the cases: "
+                  f"{r.run / r.cpu_run_s:.1f} cases per CPU second")
     if r.complete:
         print(f"wrote {r.rows} rows to {r.output} ({r.format})")
         if a.csv and r.format != "csv":
@@ -136,7 +140,9 @@ def parser() -> argparse.ArgumentParser:
     g = r.add_mutually_exclusive_group()
     g.add_argument("--scheduler", metavar="ADDRESS", help="use an existing Dask scheduler (tcp://host:8786)")
     g.add_argument("--serial", action="store_true", help="run in this process, without Dask")
-    r.add_argument("--workers", type=positive_int, help="LocalCluster worker processes (default: one per core)")
+    r.add_argument("--workers", type=positive_int, help="LocalCluster workers, one thread each (default: one per core)")
+    r.add_argument("--processes", action="store_true",
+                   help="LocalCluster workers as processes (isolated) rather than threads of this process")
     r.add_argument("--format", choices=["parquet", "csv"], help="output format (default from the extension)")
     r.add_argument("--csv", action="store_true", help="also write a CSV copy beside the Parquet file")
     r.add_argument("--retry-failed", action="store_true", help="on resume, run the cases that ended early again")

@@ -40,8 +40,12 @@ def model_variables(fmu_path):
 class CaseRunner:
     """Loads the FMU once; :meth:`run` simulates one case and returns its row."""
 
-    def __init__(self, fmu_path, instance_name: str = "sweep"):
-        self.fmu = Fmu(fmu_path)
+    def __init__(self, fmu_path=None, instance_name: str = "sweep", fmu: Fmu | None = None):
+        """An instance of the FMU at FMU_PATH (unpacked for this runner), or
+        of FMU, an unpacked :class:`avfmu.instance.Fmu` shared with other
+        runners (which this runner does not delete)."""
+        self._own_fmu = fmu is None
+        self.fmu = Fmu(fmu_path) if fmu is None else fmu
         self.vars = self.fmu.vars
         self.inst = self.fmu.instance(instance_name)
         self.worker = f"{socket.gethostname()}:{os.getpid()}"
@@ -53,7 +57,8 @@ class CaseRunner:
 
     def close(self):
         self.inst.close()
-        self.fmu.close()
+        if self._own_fmu:
+            self.fmu.close()
 
     def run(self, params: dict, simulation: dict) -> dict:
         """Simulate one case; returns the result columns and the timings."""

@@ -18,6 +18,7 @@ from __future__ import annotations
 import hashlib
 import logging
 import os
+import socket
 import sys
 import threading
 import time
@@ -29,6 +30,7 @@ from .fmu import CaseRunner
 # --- worker side -------------------------------------------------------------------
 _LOCAL = threading.local()        # per thread: digest -> CaseRunner
 _ALL_RUNNERS: list = []           # every runner of this process (for worker_stats)
+_UNPACKED: dict = {}              # per process: digest -> avfmu Fmu (unpacked once)
 _LOCK = threading.Lock()
 
 
@@ -53,8 +55,14 @@ def _runner(digest: str) -> CaseRunner:
         runners = _LOCAL.runners = {}
     r = runners.get(digest)
     if r is None:
-        path = worker_fmu_path(digest)
-        r = runners[digest] = CaseRunner(path, instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
+        with _LOCK:  # one unpacked copy and one XML parse per process, shared by its threads
+            fmu = _UNPACKED.get(digest)
+            if fmu is None:
+                from avfmu.instance import Fmu
+                fmu = _UNPACKED[digest] = Fmu(worker_fmu_path(digest))
+        r = runners[digest] = CaseRunner(fmu=fmu, instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
+        from distributed import get_worker
+        r.worker += f"/{get_worker().name}"  # threads of one process are told apart by their worker
         with _LOCK:
             _ALL_RUNNERS.append((digest, r))
     return r
@@ -67,9 +75,11 @@ def run_cases(digest: str, chunk: list, simulation: dict) -> list[dict]:
 
 
 def chunk_size(n_cases: int, n_threads: int, simulation: dict) -> int:
-    """Cases per task: about 8 tasks per worker thread, at most 32 cases (a
-    task's rows are written when it ends), at least 1."""
-    return max(1, min(32, n_cases // max(1, 8 * n_threads)))
+    """Cases per task: about 4 tasks per worker thread (enough to even out
+    the threads' ends, few enough that the scheduler's cost per task stays
+    off the hot path), at most 32 cases (a task's rows are written when it
+    ends), at least 1."""
+    return max(1, min(32, -(-n_cases // max(1, 4 * n_threads))))
 
 
 def worker_stats() -> dict:
@@ -87,15 +97,35 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def make_client(scheduler: str | None = None, workers: int | None = None):
+def make_client(scheduler: str | None = None, workers: int | None = None, processes: bool = False):
     """A distributed Client: to SCHEDULER, or to a new LocalCluster of
-    WORKERS single-threaded worker processes (default: one per core)."""
+    WORKERS single-threaded workers (default: one per core), threads of this
+    process or, with PROCESSES, worker processes."""
     from distributed import Client, LocalCluster
     if scheduler:
         return Client(scheduler), None
     cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
-                           processes=True, dashboard_address=None, silence_logs=logging.CRITICAL)
+                           processes=processes, dashboard_address=None, silence_logs=logging.CRITICAL)
     return Client(cluster), cluster
+
+
+def tree_cpu_s() -> float | None:
+    """CPU seconds (user + system) of this process and its descendants so far:
+    the living ones' own times and the reaped ones' (their parents' children
+    times). None without psutil."""
+    try:
+        import psutil
+    except ImportError:  # pragma: no cover - psutil comes with distributed
+        return None
+    me = psutil.Process()
+    total = 0.0
+    for p in [me, *me.children(recursive=True)]:
+        try:
+            t = p.cpu_times()
+        except psutil.Error:  # ended between the listing and the reading
+            continue
+        total += t.user + t.system + t.children_user + t.children_system
+    return total
 
 
 class Result:
@@ -104,14 +134,17 @@ class Result:
 
 
 def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str | None = None,
-              workers: int | None = None, serial: bool = False, client=None,
+              workers: int | None = None, serial: bool = False, client=None, processes: bool = False,
               progress: bool = True, retry_failed: bool = False, flush_every: int = 50,
               limit: int | None = None, out=sys.stderr) -> Result:
     """Run the cases of SWEEP not yet in OUTPUT; returns a summary.
 
     ``client`` (a distributed Client) overrides scheduler/workers; ``serial``
-    runs in this process without Dask. ``limit`` stops after that many new
-    cases (to test resumption)."""
+    runs in this process without Dask; ``processes`` makes the embedded
+    LocalCluster's workers processes rather than threads. ``limit`` stops
+    after that many new cases (to test resumption). The result carries the
+    process tree's CPU (this process and its children: scheduler, workers)
+    spent starting (``cpu_startup_s``) and running the cases (``cpu_run_s``)."""
     from tqdm import tqdm
 
     output = Path(output)
@@ -137,7 +170,7 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
             bar.set_postfix(failed=counts["failed"], refresh=False)
 
     t0 = time.perf_counter()
-    state = {"workers": 1}
+    state = {"workers": 1, "cpu0": tree_cpu_s()}
     interrupted = False
     own = None
     try:
@@ -145,7 +178,7 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
             pass  # nothing left: no cluster, no FMU
         elif serial:
             runner = CaseRunner(fmu_path)
-            state["t_run"] = time.perf_counter()
+            state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()
             try:
                 for i, cid, p in todo:
                     take({"case_index": i, "case_id": cid, **p, **runner.run(p, sim)})
@@ -153,9 +186,11 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
                 runner.close()
         else:
             if client is None:
-                client, cluster = make_client(scheduler, workers)
+                client, cluster = make_client(scheduler, workers, processes)
                 own = (client, cluster)
             interrupted = _run_dask(client, fmu_path, todo, sim, take, state)
+        # the cases' end, before the cluster's shut-down
+        state["t_end"], state["cpu_end"] = time.perf_counter(), tree_cpu_s()
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -167,14 +202,18 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
                 own[1].close()
     t_end = time.perf_counter()
     wall = t_end - t0
-    run_s = t_end - state.get("t_run", t0)
+    run_s = state.get("t_end", t_end) - state.get("t_run", t0)
     n_new = counts["ok"] + counts["failed"]
+    cpu = [state.get(k) for k in ("cpu0", "cpu_run", "cpu_end")]
+    cpu_startup = cpu[1] - cpu[0] if None not in cpu[:2] else None
+    cpu_run = cpu[2] - cpu[1] if None not in cpu[1:] else None
     complete = not interrupted and skipped + n_new == len(sweep.cases)
     units = store.column_units(sweep, _variables(fmu_path)) if complete and fmt == "csv" else None
     rows = store.finalize(output, fmt, schema, units) if complete else None
     return Result(total=len(sweep.cases), skipped=skipped, run=n_new, ok=counts["ok"],
                   failed=counts["failed"], wall_s=wall, workers=state["workers"],
                   run_s=run_s, rate=n_new / run_s if run_s > 0 else 0.0, complete=complete,
+                  cpu_startup_s=cpu_startup, cpu_run_s=cpu_run,
                   interrupted=interrupted, rows=rows, output=output, format=fmt)
 
 
@@ -224,6 +263,14 @@ def ship_package(client, packages=("sweep", "avfmu")) -> str:
     return zpath.name
 
 
+def workers_in_this_process(client) -> bool:
+    """Every worker of CLIENT is a thread of this process (a LocalCluster
+    without processes)."""
+    # a lambda travels by value: a remote worker need not import this module
+    where = client.run(lambda: (__import__("socket").gethostname(), __import__("os").getpid()))
+    return bool(where) and set(where.values()) == {(socket.gethostname(), os.getpid())}
+
+
 def ship_fmu(client, fmu_path: Path) -> str:
     """Put the FMU into every worker's local directory; returns its digest."""
     import shutil
@@ -247,11 +294,12 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state):
 
     from distributed import as_completed
 
-    ship_package(client)
+    if not workers_in_this_process(client):
+        ship_package(client)  # (in this process the code is here: loading the zip would reload it)
     digest = ship_fmu(client, fmu_path)
     nthreads = sum(client.nthreads().values()) or 1
     state["workers"] = nthreads
-    state["t_run"] = time.perf_counter()  # cluster up, FMU on the workers
+    state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()  # cluster up, FMU on the workers
     window = max(4, 2 * nthreads)
     size = chunk_size(len(todo), nthreads, sim)
     pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
