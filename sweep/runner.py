@@ -97,6 +97,20 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
+#: Dask settings for the embedded LocalCluster: its periodic housekeeping,
+#: which costs CPU for every second the sweep runs, whatever the cases do,
+#: made rare or switched off where a sweep of equal short tasks has no use
+#: for it
+QUIET_CLUSTER = {
+    "distributed.worker.profile.enabled": False,   # a stack sample of every worker thread every 10 ms
+    "distributed.admin.tick.interval": "1s",       # the event loop's blocked-loop check, every 20 ms
+    "distributed.admin.system-monitor.interval": "2s",  # psutil readings, every 500 ms
+    "distributed.admin.system-monitor.gil.enabled": False,
+    "distributed.worker.memory.monitor-interval": "1s",  # every 100 ms; a case holds a few kB
+    "distributed.scheduler.work-stealing": False,  # equal chunks through a bounded window balance already
+}
+
+
 def make_client(scheduler: str | None = None, workers: int | None = None, processes: bool = False):
     """A distributed Client: to SCHEDULER, or to a new LocalCluster of
     WORKERS single-threaded workers (default: one per core), threads of this
@@ -185,10 +199,13 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
             finally:
                 runner.close()
         else:
-            if client is None:
-                client, cluster = make_client(scheduler, workers, processes)
-                own = (client, cluster)
-            interrupted = _run_dask(client, fmu_path, todo, sim, take, state)
+            import dask
+            import distributed  # noqa: F401  (its defaults first: set() would drop keys it adds)
+            with dask.config.set(QUIET_CLUSTER if client is None and not scheduler else {}):
+                if client is None:
+                    client, cluster = make_client(scheduler, workers, processes)
+                    own = (client, cluster)
+                interrupted = _run_dask(client, fmu_path, todo, sim, take, state)
         # the cases' end, before the cluster's shut-down
         state["t_end"], state["cpu_end"] = time.perf_counter(), tree_cpu_s()
     except KeyboardInterrupt:
