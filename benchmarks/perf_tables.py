@@ -168,9 +168,24 @@ def throughput(quick: bool) -> list:
     return rows, breakdown
 
 
-def sweep(quick: bool) -> list:
-    out = run([PY, "benchmarks/sweep_throughput.py", "--cases", "12" if quick else "48"], "sweep")
+def sweep(quick: bool) -> dict:
+    """The sweep CLI's rows (process-tree CPU), its 2-over-1 speed-up, and
+    the FMU-alone rows under it."""
+    out = run([PY, "benchmarks/sweep_throughput.py", "--cases", "12" if quick else "48",
+               "--repeat", "1" if quick else "3"], "sweep")
     cmd = "`benchmarks/sweep_throughput.py`"
+    cli = []
+    for r in lines_with(out, "sweep-cli workers="):
+        w = int(r["workers"])
+        cli.append(f"| `python -m sweep run`, {w} worker{'s' if w > 1 else ''} | {r['cases_per_cpu_s']:.1f} | "
+                   f"{r['cpu_ms_per_case']:.1f} ms | {r['cases_per_s']:.1f} | {r['fixed_cpu_s']:.2f} s | "
+                   f"{r['process_cpu_s']:.2f} s, {r['process_cases_per_cpu_s']:.1f} | {cmd} |")
+    if not cli:
+        cli.append(f"| (failed) | | | | | | {cmd} |")
+    speedup = lines_with(out, "sweep-cli speedup_2_over_1=")
+    speedup_text = (f"Two workers over one, cases per wall second while running: {speedup[0]['speedup_2_over_1']:.2f} x, "
+                    f"at a load average of {speedup[0]['load_average']:.2f} (a wall-time ratio: it means something "
+                    "on idle cores only)." if speedup else "Two workers over one: (not measured).")
     labels = {"stepwise": "5 000 fmi2DoStep of 1 ms, 9 outputs read at each",
               "summary": "3 fmi2DoStep per case, summary outputs read at the end"}
     rows = []
@@ -185,7 +200,7 @@ def sweep(quick: bool) -> list:
             rows.append(f"| {l} | | | | | | {cmd} |")
     if not rows:
         rows.append(f"| (failed) | | | | | | {cmd} |")
-    return rows
+    return {"cli": cli, "speedup": speedup_text, "model": rows}
 
 
 def machine() -> str:
@@ -215,10 +230,14 @@ def summary(tables: str) -> str:
     instructions = _cell(tables, "fmi2DoStep alone", 1)
     native_rt = _cell(tables, "native model (`study::run_case`)", 3)
     fmpy_rt = _cell(tables, "FMU from fmpy", 3)
-    per_cpu_s = _cell(tables, "3 fmi2DoStep per case, summary outputs read at the end | 1 |", 5)
+    per_cpu_s = _cell(tables, "`python -m sweep run`, 1 worker |", 1)
+    per_cpu_s_2 = _cell(tables, "`python -m sweep run`, 2 workers |", 1)
+    startup_s = _cell(tables, "`python -m sweep run`, 1 worker |", 4)
     return (f"One 1 ms step costs {step_us} natively ({instructions} instructions in fmi2DoStep): the paper's 5 s "
             f"case runs {native_rt} x faster than real time natively and {fmpy_rt} x from an fmpy loop.\n"
-            f"A sweep through the FMU runs about {per_cpu_s} five-second firing cases per CPU second "
+            f"The sweep CLI (`python -m sweep run`, Dask) runs the paper's 48 five-second firing cases at "
+            f"{per_cpu_s} cases per CPU second of its whole process tree with 1 worker, {per_cpu_s_2} with 2, "
+            f"plus {startup_s} of CPU to start and end "
             f"(all tables, machine and commands: [docs/performance.md](docs/performance.md)).\n")
 
 
@@ -302,14 +321,28 @@ def main() -> int:
         "|---|---|---|",
         *tables["tp"][1],
         "",
-        f"Sweeps through the FMU ({'12' if a.quick else '48'} firing cases of 5 s from the grid of bearings "
-        "0-345 deg in 15 deg steps at 40 and 60 km/h; one FMU instance per worker process, fmi2Reset "
-        "between cases; cases/s over the slowest worker's stepping time; on a loaded machine the "
-        "CPU time per case is the figure that carries over):",
+        f"The sweep CLI end to end: `python -m sweep run` on {'12' if a.quick else '48'} firing cases of 5 s "
+        "(`sweep/examples/bench.toml`: bearings 0-345 deg in 15 deg steps at 40 and 60 km/h; "
+        "--quick: 60 deg steps) on its embedded Dask LocalCluster, Parquet output; the CPU is that of the "
+        "whole process tree (the CLI with its scheduler and workers), best of the runs; running the cases is "
+        "from the workers holding the FMU to the last row; the fixed CPU is the rest of the whole process "
+        "from exec to exit (Python, the imports, the description's check, the cluster, shipping the FMU, "
+        "merging the output, shutting down):",
+        "",
+        "| run | cases per CPU second, running the cases | CPU per case | cases/s | fixed CPU "
+        "| whole process: CPU, cases per CPU second | command |",
+        "|---|---|---|---|---|---|---|",
+        *tables["sweep"]["cli"],
+        "",
+        tables["sweep"]["speedup"],
+        "",
+        "The FMU alone under it (the same cases in a multiprocessing pool, no Dask, no output: one FMU "
+        "instance per worker process, fmi2Reset between cases; cases/s over the slowest worker's stepping "
+        "time; on a loaded machine the CPU time per case is the figure that carries over):",
         "",
         "| driving a case | workers | cases/s | cases/s per worker | CPU per case | cases per CPU second | command |",
         "|---|---|---|---|---|---|---|",
-        *tables["sweep"],
+        *tables["sweep"]["model"],
         END,
     ]
     text = "\n".join(md) + "\n"

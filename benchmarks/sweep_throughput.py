@@ -1,7 +1,20 @@
 #!/usr/bin/env python3
-"""Sweep throughput through the FMU: firing cases per second per core.
+"""Sweep throughput: the sweep CLI end to end, and the FMU alone under it.
 
-Each worker process extracts nothing (the FMU is extracted once), loads the
+cli: ``python -m sweep run sweep/examples/bench.toml --workers N`` itself, as
+a user runs it (Dask LocalCluster, Parquet output), under a parent that is
+the child subreaper of its whole process tree (Linux prctl), so that the
+CPU time of every process of the tree, the CLI, its scheduler and workers
+and whatever they start, is in the parent's RUSAGE_CHILDREN when they have
+ended. Printed per worker count (best of --repeat runs by the run's CPU):
+the cases per CPU second of the process tree while running the cases (the
+CLI's own psutil reading of the tree at the run's start and end), the CPU
+to start (Python, imports, cluster, shipping the FMU) and the whole
+process's CPU from exec to exit, and the cases per wall second while
+running, whose ratio between 2 workers and 1 is the speed-up (meaningful on
+idle cores only: the load average is printed).
+
+model: each worker process extracts nothing (the FMU is extracted once), loads the
 FMU's binary with fmpy's FMU2Slave once and runs its share of the cases one
 after the other, fmi2Reset between them: the paper's 5 s firing case (75 mm
 round, one shot at 1.5 s, 1 ms internal steps) at bearings 0-345 deg in
@@ -14,10 +27,11 @@ Two ways to drive a case:
   summary   3 fmi2DoStep calls (to the shot, the shot's 1 ms, to 5 s) and
             one fmi2GetReal of the FMU's running summary outputs at the end
 
-and 1 and 2 worker processes. Prints cases/s, cases/s per worker and CPU
+and 1 and 2 worker processes (a multiprocessing pool, not the CLI: the
+floor under the CLI's figures). Prints cases/s, cases/s per worker and CPU
 time per case, one line per (mode, workers):
 
-    .venv/bin/python benchmarks/sweep_throughput.py [--cases N] [--fmu FILE]
+    .venv/bin/python benchmarks/sweep_throughput.py [--cases N] [--fmu FILE] [--modes cli summary ...]
 
 Figures only; the summary mode is skipped (with a note) for an FMU without
 the summary outputs.
@@ -26,6 +40,7 @@ the summary outputs.
 import argparse
 import ctypes
 import math
+import resource
 import multiprocessing as mp
 import os
 import re
@@ -145,21 +160,107 @@ def measure(unzipdir: str, mode: str, workers: int, all_cases: list) -> dict:
             "wall_s_with_startup": wall, "peak_yaw_rate_max": max(max(r[2]) for r in results)}
 
 
+BENCH_TOML = ROOT / "sweep" / "examples" / "bench.toml"
+
+
+def bench_description(n: int, work_dir: str) -> Path:
+    """bench.toml (48 cases), or for N = 12 the same grid at 60 deg steps."""
+    if n == 48:
+        return BENCH_TOML
+    if n != 12:
+        raise SystemExit("sweep_throughput.py: the cli mode runs 48 (bench.toml) or 12 cases")
+    text = BENCH_TOML.read_text().replace("step = 15", "step = 60")
+    path = Path(work_dir) / "bench12.toml"
+    path.write_text(text)
+    return path
+
+
+def _subreaper() -> None:
+    """Make this process the reaper of its orphaned descendants (Linux), so
+    that their CPU time reaches its RUSAGE_CHILDREN."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    PR_SET_CHILD_SUBREAPER = 36
+    if libc.prctl(PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) != 0:
+        raise OSError(ctypes.get_errno(), "prctl(PR_SET_CHILD_SUBREAPER)")
+
+
+def _reap_all() -> None:
+    while True:
+        try:
+            os.waitpid(-1, 0)
+        except ChildProcessError:
+            return
+
+
+CLI_RUN = re.compile(r"after start-up ([0-9.]+) s: ")
+CLI_CPU = re.compile(r"process-tree CPU .*?: ([0-9.]+) s starting, ([0-9.]+) s running the cases")
+
+
+def run_cli(desc: Path, fmu: Path, workers: int, work_dir: str) -> dict:
+    """One ``python -m sweep run`` with a fresh output; its figures."""
+    out = Path(work_dir) / f"bench-{workers}.parquet"
+    cmd = [sys.executable, "-m", "sweep", "run", str(desc), "-o", str(out), "--fmu", str(fmu),
+           "--workers", str(workers), "--no-progress"]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    p = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    _reap_all()  # the tree's orphans, if any
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        raise SystemExit(f"sweep_throughput.py: {' '.join(cmd)} failed ({p.returncode}):\n{p.stdout}{p.stderr}")
+    run_wall, cpu = CLI_RUN.search(p.stdout), CLI_CPU.search(p.stdout)
+    if not (run_wall and cpu):
+        raise SystemExit(f"sweep_throughput.py: no figures in the CLI's output:\n{p.stdout}")
+    n = int(re.search(r"(\d+) run \(", p.stdout).group(1))
+    total_cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    run_cpu, run_s = float(cpu.group(2)), float(run_wall.group(1))
+    for f in (out, out.with_name(out.name + ".parts")):
+        if f.is_dir():
+            import shutil
+            shutil.rmtree(f)
+        else:
+            f.unlink(missing_ok=True)
+    return {"workers": workers, "cases": n, "cases_per_cpu_s": n / run_cpu, "cpu_ms_per_case": run_cpu / n * 1e3,
+            "cases_per_s": n / run_s, "startup_cpu_s": float(cpu.group(1)), "process_cpu_s": total_cpu,
+            "process_cases_per_cpu_s": n / total_cpu, "fixed_cpu_s": total_cpu - run_cpu, "process_wall_s": wall}
+
+
+def measure_cli(fmu: Path, workers: list, n: int, repeat: int) -> None:
+    _subreaper()
+    with tempfile.TemporaryDirectory() as work_dir:
+        desc = bench_description(n, work_dir)
+        best = {}
+        for w in workers:
+            runs = [run_cli(desc, fmu, w, work_dir) for _ in range(repeat)]
+            best[w] = min(runs, key=lambda r: r["cpu_ms_per_case"])
+            best[w]["cases_per_s"] = max(r["cases_per_s"] for r in runs)
+            print("sweep-cli " + " ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                                          for k, v in best[w].items()), flush=True)
+        if 1 in best and 2 in best:
+            print(f"sweep-cli speedup_2_over_1={best[2]['cases_per_s'] / best[1]['cases_per_s']:.3g} "
+                  f"load_average={os.getloadavg()[0]:.2f}")
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cases", type=int, default=48, help="cases per measurement (default 48)")
     p.add_argument("--fmu", type=Path, default=default_fmu(), help="the FMU (default: the built one)")
     p.add_argument("--workers", type=int, nargs="+", default=[1, 2], help="worker counts (default 1 2)")
-    p.add_argument("--modes", nargs="+", default=["stepwise", "summary"], choices=["stepwise", "summary"])
+    p.add_argument("--modes", nargs="+", default=["cli", "stepwise", "summary"],
+                   choices=["cli", "stepwise", "summary"])
+    p.add_argument("--repeat", type=int, default=3, help="CLI runs per worker count, best taken (default 3)")
     a = p.parse_args()
     if not a.fmu.is_file():
         subprocess.run(["cargo", "run", "--quiet", "--release", "-p", "fmu-build"], cwd=ROOT, check=True)
+    if "cli" in a.modes:
+        measure_cli(a.fmu, a.workers, a.cases, a.repeat)
     from fmpy import extract, read_model_description
     names = {v.name for v in read_model_description(str(a.fmu)).modelVariables}
     with tempfile.TemporaryDirectory() as work_dir:
         unzipdir = extract(str(a.fmu), unzipdir=os.path.join(work_dir, "fmu"))
         all_cases = cases(a.cases)
-        for mode in a.modes:
+        for mode in (m for m in a.modes if m != "cli"):
             if mode == "summary" and not all(n in names for n in SUMMARY):
                 print(f"sweep mode=summary skipped: the FMU lacks {sorted(set(SUMMARY) - names)}")
                 continue

@@ -66,8 +66,9 @@ def cmd_run(a) -> int:
     sw = _load(a, fmu)
     output = Path(a.output) if a.output else Path(f"{sw.name}.parquet")
     r = run_sweep(sw, fmu, output, fmt=a.format, scheduler=a.scheduler, workers=a.workers,
-                  serial=a.serial, processes=a.processes, progress=not a.no_progress, retry_failed=a.retry_failed,
-                  flush_every=a.flush_every, limit=a.limit)
+                  serial=a.serial, processes=a.processes, cases_per_task=a.cases_per_task,
+                  progress=not a.no_progress, retry_failed=a.retry_failed, flush_every=a.flush_every,
+                  limit=a.limit)
     where = "serial" if a.serial else (a.scheduler or "a LocalCluster")
     if r.run == 0 and r.skipped == r.total:
         print(f"sweep '{sw.name}': all {r.total} cases are already in {output}; nothing to run")
@@ -143,6 +144,8 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--workers", type=positive_int, help="LocalCluster workers, one thread each (default: one per core)")
     r.add_argument("--processes", action="store_true",
                    help="LocalCluster workers as processes (isolated) rather than threads of this process")
+    r.add_argument("--cases-per-task", type=positive_int,
+                   help="cases in one Dask task (default: about 4 tasks per worker thread, at most 32 cases)")
     r.add_argument("--format", choices=["parquet", "csv"], help="output format (default from the extension)")
     r.add_argument("--csv", action="store_true", help="also write a CSV copy beside the Parquet file")
     r.add_argument("--retry-failed", action="store_true", help="on resume, run the cases that ended early again")

@@ -24,8 +24,10 @@ import threading
 import time
 from pathlib import Path
 
+from avfmu import metrics as M
+
 from . import store
-from .fmu import CaseRunner
+from .fmu import RESULT_COLUMNS, CaseRunner
 
 # --- worker side -------------------------------------------------------------------
 _LOCAL = threading.local()        # per thread: digest -> CaseRunner
@@ -38,13 +40,32 @@ def fmu_file_name(digest: str) -> str:
     return f"sweep-{digest}.fmu"
 
 
-def worker_fmu_path(digest: str) -> Path:
-    """Where ship_fmu put the FMU with this digest on this worker."""
+def worker_fmu_path(digest: str, worker=None) -> Path:
+    """Where ship_fmu put the FMU with this digest on WORKER (default: the
+    worker running this task)."""
     from distributed import get_worker
-    path = Path(get_worker().local_directory) / fmu_file_name(digest)
+    path = Path((worker or get_worker()).local_directory) / fmu_file_name(digest)
     if not path.is_file():
         raise RuntimeError(f"{path.name} is not on this worker (its UploadFile plugin did not run)")
     return path
+
+
+def unpacked_fmu(digest: str, worker=None):
+    """This process's unpacked copy of the FMU with this digest (its archive
+    extracted and its modelDescription.xml parsed once per process)."""
+    with _LOCK:
+        fmu = _UNPACKED.get(digest)
+        if fmu is None:
+            from avfmu.instance import Fmu
+            fmu = _UNPACKED[digest] = Fmu(worker_fmu_path(digest, worker))
+        return fmu
+
+
+def prepare_worker(digest: str, dask_worker=None) -> int:
+    """Run on every worker before the cases (client.run, which passes
+    dask_worker): unpack the FMU, so that the first cases do not pay for it."""
+    unpacked_fmu(digest, dask_worker)
+    return os.getpid()
 
 
 def _runner(digest: str) -> CaseRunner:
@@ -55,12 +76,8 @@ def _runner(digest: str) -> CaseRunner:
         runners = _LOCAL.runners = {}
     r = runners.get(digest)
     if r is None:
-        with _LOCK:  # one unpacked copy and one XML parse per process, shared by its threads
-            fmu = _UNPACKED.get(digest)
-            if fmu is None:
-                from avfmu.instance import Fmu
-                fmu = _UNPACKED[digest] = Fmu(worker_fmu_path(digest))
-        r = runners[digest] = CaseRunner(fmu=fmu, instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
+        # one unpacked copy and one XML parse per process, shared by its threads
+        r = runners[digest] = CaseRunner(fmu=unpacked_fmu(digest), instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
         from distributed import get_worker
         r.worker += f"/{get_worker().name}"  # threads of one process are told apart by their worker
         with _LOCK:
@@ -69,16 +86,42 @@ def _runner(digest: str) -> CaseRunner:
 
 
 def run_cases(digest: str, chunk: list, simulation: dict) -> list[dict]:
-    """The task: a chunk of (index, case id, params) on this worker's reused FMU instance."""
-    r = _runner(digest)
-    return [{"case_index": i, "case_id": cid, **p, **r.run(p, simulation)} for i, cid, p in chunk]
+    """The task: a chunk of (index, case id, params) on this worker's reused
+    FMU instance. A case that raises is a failed row, and the cases after it
+    in the chunk run on a new instance: one case never costs the others."""
+    rows = []
+    for i, cid, p in chunk:
+        r = _runner(digest)
+        try:
+            row = r.run(p, simulation)
+        except Exception as e:
+            row = {c[0]: None for c in RESULT_COLUMNS}
+            row.update(M.empty())
+            row.update(outcome="failed", outcome_time_s=0.0, stepping="none", elapsed_s=0.0, cpu_s=0.0,
+                       outcome_reason=f"the case raised {type(e).__name__}: {e}", worker=r.worker)
+            _discard_runner(digest)
+        rows.append({"case_index": i, "case_id": cid, **p, **row})
+    return rows
 
 
-def chunk_size(n_cases: int, n_threads: int, simulation: dict) -> int:
+def _discard_runner(digest: str) -> None:
+    """Forget this thread's runner (after a case raised in it: its instance is
+    in an unknown state); the next case makes a new one."""
+    r = getattr(_LOCAL, "runners", {}).pop(digest, None)
+    if r is not None:
+        try:
+            r.close()
+        except Exception:
+            pass
+
+
+def chunk_size(n_cases: int, n_threads: int, simulation: dict, cases_per_task: int | None = None) -> int:
     """Cases per task: about 4 tasks per worker thread (enough to even out
     the threads' ends, few enough that the scheduler's cost per task stays
     off the hot path), at most 32 cases (a task's rows are written when it
-    ends), at least 1."""
+    ends), at least 1; CASES_PER_TASK when given."""
+    if cases_per_task:
+        return cases_per_task
     return max(1, min(32, -(-n_cases // max(1, 4 * n_threads))))
 
 
@@ -149,13 +192,15 @@ class Result:
 
 def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str | None = None,
               workers: int | None = None, serial: bool = False, client=None, processes: bool = False,
+              cases_per_task: int | None = None,
               progress: bool = True, retry_failed: bool = False, flush_every: int = 50,
               limit: int | None = None, out=sys.stderr) -> Result:
     """Run the cases of SWEEP not yet in OUTPUT; returns a summary.
 
     ``client`` (a distributed Client) overrides scheduler/workers; ``serial``
     runs in this process without Dask; ``processes`` makes the embedded
-    LocalCluster's workers processes rather than threads. ``limit`` stops
+    LocalCluster's workers processes rather than threads; ``cases_per_task``
+    overrides :func:`chunk_size`. ``limit`` stops
     after that many new cases (to test resumption). The result carries the
     process tree's CPU (this process and its children: scheduler, workers)
     spent starting (``cpu_startup_s``) and running the cases (``cpu_run_s``)."""
@@ -205,7 +250,7 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
                 if client is None:
                     client, cluster = make_client(scheduler, workers, processes)
                     own = (client, cluster)
-                interrupted = _run_dask(client, fmu_path, todo, sim, take, state)
+                interrupted = _run_dask(client, fmu_path, todo, sim, take, state, cases_per_task)
         # the cases' end, before the cluster's shut-down
         state["t_end"], state["cpu_end"] = time.perf_counter(), tree_cpu_s()
     except KeyboardInterrupt:
@@ -306,7 +351,7 @@ def ship_fmu(client, fmu_path: Path) -> str:
     return digest
 
 
-def _run_dask(client, fmu_path: Path, todo, sim, take, state):
+def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=None):
     import signal
 
     from distributed import as_completed
@@ -314,11 +359,12 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state):
     if not workers_in_this_process(client):
         ship_package(client)  # (in this process the code is here: loading the zip would reload it)
     digest = ship_fmu(client, fmu_path)
+    client.run(prepare_worker, digest)
     nthreads = sum(client.nthreads().values()) or 1
     state["workers"] = nthreads
     state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()  # cluster up, FMU on the workers
     window = max(4, 2 * nthreads)
-    size = chunk_size(len(todo), nthreads, sim)
+    size = chunk_size(len(todo), nthreads, sim, cases_per_task)
     pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
     meta = {}
     stop = {"flag": False}

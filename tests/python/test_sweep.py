@@ -115,7 +115,8 @@ def test_dask_two_workers_rows_equal_serial_rows(tmp_path, sweep_fmu, capsys):
 def test_rolled_over_case_is_recorded_not_fatal(tmp_path, sweep_fmu, variables, client):
     """Two cases roll over: their rows carry the outcome, the time, the FMU's
     reason and the metrics up to then; the others (on the same, reset
-    instances) equal a serial run's."""
+    instances) equal a serial run's. On worker processes (the client
+    fixture), which get the code shipped."""
     sw = specmod.parse(tomllib.loads(ROLLING), variables)
     r = run_sweep(sw, sweep_fmu, tmp_path / "f.parquet", client=client, progress=False, flush_every=2)
     assert r.complete and r.ok == 3 and r.failed == 2
@@ -146,6 +147,58 @@ def test_rolled_over_case_is_recorded_not_fatal(tmp_path, sweep_fmu, variables, 
     assert all(len(runners) <= 1 for runners in per_worker)
     assert all(inst == 1 for runners in per_worker for (_, inst, _) in runners)
     assert sum(n for runners in per_worker for (_, _, n) in runners) >= 5
+
+
+@pytest.mark.parametrize("cases_per_task", [1, 5])
+def test_batched_tasks_equal_one_case_tasks_and_serial(tmp_path, sweep_fmu, variables, cases_per_task):
+    """All five ROLLING cases in one task, or one case per task, on the
+    embedded cluster's thread worker: the same rows as a serial run, bit
+    for bit; the cases after the two roll-overs in the batch complete on the
+    same (reset) instance."""
+    sw = specmod.parse(tomllib.loads(ROLLING), variables)
+    out = tmp_path / f"batch{cases_per_task}.parquet"
+    r = run_sweep(sw, sweep_fmu, out, workers=1, cases_per_task=cases_per_task, progress=False)
+    assert r.complete and r.ok == 3 and r.failed == 2
+    assert r.cpu_run_s is not None and r.cpu_startup_s is not None
+    serial = tmp_path / "serial.parquet"
+    assert run_sweep(sw, sweep_fmu, serial, serial=True, progress=False).complete
+    pd.testing.assert_frame_equal(rows(out), rows(serial), check_exact=True)
+    assert list(store.read_result(out)["outcome"]) == ["completed", "rolled_over", "completed", "rolled_over",
+                                                       "completed"]
+
+
+def test_a_case_that_raises_fails_alone_in_its_batch(tmp_path, sweep_fmu, variables, monkeypatch):
+    """A case whose run raises (here a stand-in fault in the runner) is a
+    failed row naming the exception; the other cases of its task run on and
+    equal a serial run's rows."""
+    from sweep import fmu as fmumod
+    real_run = fmumod.CaseRunner.run
+
+    def flaky(self, params, simulation):
+        if params.get("custom_projectile_mass") == 6.8:
+            raise RuntimeError("stand-in fault")
+        return real_run(self, params, simulation)
+
+    sw = specmod.parse(tomllib.loads(ROLLING), variables)
+    serial = tmp_path / "serial.parquet"
+    assert run_sweep(sw, sweep_fmu, serial, serial=True, progress=False).complete
+    monkeypatch.setattr(fmumod.CaseRunner, "run", flaky)  # the workers are threads of this process
+    out = tmp_path / "flaky.parquet"
+    r = run_sweep(sw, sweep_fmu, out, workers=1, cases_per_task=5, progress=False)
+    assert r.complete and r.ok == 2 and r.failed == 3
+    df, ref = rows(out), rows(serial)
+    bad = df["custom_projectile_mass"] == 6.8
+    assert df.loc[bad, "outcome"].tolist() == ["failed"]
+    assert "RuntimeError: stand-in fault" in df.loc[bad, "outcome_reason"].iloc[0]
+    # (a null in the failed row makes a Boolean column nullable: values compared, not dtypes)
+    pd.testing.assert_frame_equal(df[~bad], ref[~bad], check_exact=True, check_dtype=False)
+
+
+def test_chunk_size_keeps_a_few_tasks_per_thread():
+    from sweep.runner import chunk_size
+    assert chunk_size(48, 1, {}) == 12 and chunk_size(48, 2, {}) == 6   # 4 tasks per thread
+    assert chunk_size(5, 2, {}) == 1 and chunk_size(10_000, 2, {}) == 32
+    assert chunk_size(48, 2, {}, cases_per_task=48) == 48
 
 
 def test_cli_exit_status_when_cases_end_early(tmp_path, sweep_fmu, capsys):
