@@ -9,7 +9,7 @@ it (run through `benchmarks/run`):
   throughput  benchmarks/throughput.py            native / C / fmpy
   sweep       benchmarks/sweep_throughput.py      cases/s per core
 
-    benchmarks/run [--quick] [--native] [--write-readme]
+    benchmarks/run [--quick] [--native] [--write-readme] [--only-sweep]
 
 --quick shortens every measurement (a smoke run; figures are rougher),
 --native builds the FMU for this machine only (fmu-build --native) instead
@@ -17,7 +17,8 @@ of the shipped glibc 2.17 build, --write-readme replaces the section of
 docs/performance.md between the `perf-tables` markers with the output and
 the README's two-line summary (between the `perf-summary` markers) with one
 drawn from it; --write-summary rewrites that summary from the tables already
-in docs/performance.md, running nothing. A benchmark that
+in docs/performance.md, running nothing; --only-sweep measures the sweep
+alone (and with --write-readme replaces only its section). A benchmark that
 fails is reported as such in its table and makes the exit status 1.
 """
 
@@ -255,6 +256,62 @@ def write_summary() -> None:
                                SUMMARY_BEGIN + "\n" + summary(tables) + SUMMARY_END, README))
 
 
+SWEEP_SECTION_START = "The sweep CLI end to end:"
+LEGACY_SWEEP_SECTION_START = "Sweeps through the FMU ("  # its heading before the CLI's rows
+
+
+def sweep_section(quick: bool, t: dict) -> list:
+    """The Markdown of the sweep tables (from sweep())."""
+    return [
+        f"The sweep CLI end to end: `python -m sweep run` on {'12' if quick else '48'} firing cases of 5 s "
+        "(`sweep/examples/bench.toml`: bearings 0-345 deg in 15 deg steps at 40 and 60 km/h; "
+        "--quick: 60 deg steps) on its embedded Dask LocalCluster, Parquet output; the CPU is that of the "
+        "whole process tree (the CLI with its scheduler and workers), best of the runs; running the cases is "
+        "from the workers holding the FMU to the last row; the fixed CPU is the rest of the whole process "
+        "from exec to exit (Python, the imports, the description's check, the cluster, shipping the FMU, "
+        "merging the output, shutting down):",
+        "",
+        "| run | cases per CPU second, running the cases | CPU per case | cases/s | fixed CPU "
+        "| whole process: CPU, cases per CPU second | command |",
+        "|---|---|---|---|---|---|---|",
+        *t["cli"],
+        "",
+        t["speedup"],
+        "",
+        "The FMU alone under it (the same cases in a multiprocessing pool, no Dask, no output: one FMU "
+        "instance per worker process, fmi2Reset between cases; cases/s over the slowest worker's stepping "
+        "time; on a loaded machine the CPU time per case is the figure that carries over):",
+        "",
+        "| driving a case | workers | cases/s | cases/s per worker | CPU per case | cases per CPU second | command |",
+        "|---|---|---|---|---|---|---|",
+        *t["model"],
+    ]
+
+
+def rerun_sweep_section(quick: bool, write: bool) -> None:
+    """Measure the sweep again and print its section; with WRITE replace it
+    in docs/performance.md (from its first line to the end marker) and
+    redraw the README's summary, leaving the other tables as they are."""
+    load0 = os.getloadavg()[0]
+    lines = sweep_section(quick, sweep(quick))
+    lines[0] = lines[0][:-1] + f" (measured by `benchmarks/run --only-sweep`, load average {load0:.2f} " \
+        f"before and {os.getloadavg()[0]:.2f} after):"
+    text = "\n".join(lines)
+    print(text)
+    if write:
+        doc = TABLES_DOC.read_text()
+        head, tail = doc.split(END, 1)
+        starts = [h for h in (SWEEP_SECTION_START, LEGACY_SWEEP_SECTION_START) if h in head]
+        if not starts:
+            raise SystemExit("benchmarks/run: docs/performance.md has no sweep section to replace: run "
+                             "benchmarks/run --write-readme")
+        head = head[:head.rindex(starts[0])]
+        TABLES_DOC.write_text(head + text + "\n" + END + tail)
+        write_summary()
+        print("benchmarks/run: the sweep section of docs/performance.md and the README's summary updated",
+              file=sys.stderr)
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true", help="short measurements (smoke run)")
@@ -263,7 +320,12 @@ def main() -> int:
                    help="write the tables into docs/performance.md and their summary into the README")
     p.add_argument("--write-summary", action="store_true",
                    help="only rewrite the README's summary from docs/performance.md (runs nothing)")
+    p.add_argument("--only-sweep", action="store_true",
+                   help="measure only the sweep (with --write-readme: replace only its section)")
     a = p.parse_args()
+    if a.only_sweep:
+        rerun_sweep_section(a.quick, a.write_readme)
+        return 1 if failures else 0
     if a.write_summary:
         write_summary()
         print("benchmarks/run: README.md summary rewritten from docs/performance.md", file=sys.stderr)
@@ -321,28 +383,7 @@ def main() -> int:
         "|---|---|---|",
         *tables["tp"][1],
         "",
-        f"The sweep CLI end to end: `python -m sweep run` on {'12' if a.quick else '48'} firing cases of 5 s "
-        "(`sweep/examples/bench.toml`: bearings 0-345 deg in 15 deg steps at 40 and 60 km/h; "
-        "--quick: 60 deg steps) on its embedded Dask LocalCluster, Parquet output; the CPU is that of the "
-        "whole process tree (the CLI with its scheduler and workers), best of the runs; running the cases is "
-        "from the workers holding the FMU to the last row; the fixed CPU is the rest of the whole process "
-        "from exec to exit (Python, the imports, the description's check, the cluster, shipping the FMU, "
-        "merging the output, shutting down):",
-        "",
-        "| run | cases per CPU second, running the cases | CPU per case | cases/s | fixed CPU "
-        "| whole process: CPU, cases per CPU second | command |",
-        "|---|---|---|---|---|---|---|",
-        *tables["sweep"]["cli"],
-        "",
-        tables["sweep"]["speedup"],
-        "",
-        "The FMU alone under it (the same cases in a multiprocessing pool, no Dask, no output: one FMU "
-        "instance per worker process, fmi2Reset between cases; cases/s over the slowest worker's stepping "
-        "time; on a loaded machine the CPU time per case is the figure that carries over):",
-        "",
-        "| driving a case | workers | cases/s | cases/s per worker | CPU per case | cases per CPU second | command |",
-        "|---|---|---|---|---|---|---|",
-        *tables["sweep"]["model"],
+        *sweep_section(a.quick, tables["sweep"]),
         END,
     ]
     text = "\n".join(md) + "\n"

@@ -5,12 +5,25 @@ Both this package (a zip, ``Client.upload_file``) and the FMU (distributed's
 ``UploadFile`` worker plugin, named by the FMU's hash) are sent to the
 workers, present and future (a restarted worker gets them again), so a remote
 cluster needs neither this source tree nor a shared file system, only the
-third-party packages. Each worker keeps one :class:`~sweep.fmu.CaseRunner`
-per worker thread (one per worker with the LocalCluster's one thread per
-worker), made on its first case and reset between cases. Cases are submitted
-in chunks (several cases per task, so that Dask's cost per task stays small
-next to cases of a few milliseconds) through a bounded window of in-flight
-futures, and rows are written as they complete (see store.py).
+third-party packages (workers that are threads of this process get only the
+FMU: the code is here). Each worker process unpacks the FMU once, before the
+cases, and keeps one :class:`~sweep.fmu.CaseRunner` (one FMU instance) per
+worker thread, made on its first case and reset between cases. Cases are
+submitted in chunks (about 4 tasks per worker thread, so that the
+scheduler's cost per task stays off the hot path) through a bounded window
+of in-flight futures, and rows are written as they complete (see store.py).
+
+The embedded LocalCluster's workers are threads of this process by default:
+the FMU's calls go through ctypes, which releases the GIL, and its instances
+share no unguarded state (the Rust library keeps a simulation in its
+instance; what instances share, counters and caches, is atomic or locked),
+so two instances step in parallel on two cores, without a worker
+interpreter per core to start and import Dask
+and without pickling the rows between processes. ``processes=True``
+(``--processes``) makes each worker a process of its own, which isolates the
+cases of one worker from a crash of another's. The cluster's periodic
+housekeeping is made rare (:data:`QUIET_CLUSTER`): it costs CPU for every
+second the sweep runs.
 """
 
 from __future__ import annotations
