@@ -194,6 +194,45 @@ def test_a_case_that_raises_fails_alone_in_its_batch(tmp_path, sweep_fmu, variab
     pd.testing.assert_frame_equal(df[~bad], ref[~bad], check_exact=True, check_dtype=False)
 
 
+# the hull's outputs (the turret's own, and aim outputs, depend on the bearing by definition)
+HULL_OUTPUTS = ["yaw_rate", "lateral_displacement", "yaw_angle", "sideslip_angle", "lateral_acceleration",
+                "longitudinal_speed", "longitudinal_position", "roll_angle", "pitch_angle", "heave",
+                "normal_load_fl", "normal_load_fr", "normal_load_rl", "normal_load_rr", "drive_torque",
+                "wheel_speed_fl", "wheel_speed_rr", "slip_angle_fl", "slip_ratio_rr", "peak_abs_yaw_rate",
+                "peak_abs_roll_angle", "min_normal_load"]
+
+
+def test_the_run_before_the_shot_differs_between_bearings_only_in_the_turret(sweep_fmu):
+    """Why the sweep shares no pre-shot prefix between the bearings of the
+    paper's grid: before the shot the hull runs the same at every bearing,
+    bit for bit (no recoil, the turret at rest on its command), but the
+    turret is laid at t = 0, so the FMU state at the shot differs in the
+    turret's angle, which no FMI call can set."""
+    import math
+    import struct
+
+    from avfmu.instance import Fmu
+    with Fmu(sweep_fmu) as fmu:
+        at_shot = {}
+        for bearing_deg in (0.0, 90.0, 200.0):
+            inst = fmu.instance(f"prefix-{bearing_deg:g}")
+            try:
+                inst.initialize({"initial_speed": 60 / 3.6, "turret_bearing": math.radians(bearing_deg)},
+                                stop_time_s=5.0)
+                assert inst.do_step(inst.c, 0.0, 1.5, 1) == 0
+                at_shot[bearing_deg] = dict(zip(HULL_OUTPUTS + ["turret_angle"],
+                                                inst.get(*HULL_OUTPUTS, "turret_angle")))
+            finally:
+                inst.close()
+    ref = at_shot[0.0]
+    assert abs(ref["longitudinal_position"] - 1.5 * 60 / 3.6) < 1.0  # it did run 1.5 s
+    for bearing_deg, values in at_shot.items():
+        assert values["turret_angle"] == pytest.approx(math.radians(bearing_deg), abs=1e-12)
+        for name in HULL_OUTPUTS:  # bit for bit (a -0.0 against a 0.0 too)
+            assert struct.pack("<d", values[name]) == struct.pack("<d", ref[name]), \
+                (bearing_deg, name, values[name], ref[name])
+
+
 def test_chunk_size_keeps_a_few_tasks_per_thread():
     from sweep.runner import chunk_size
     assert chunk_size(48, 1, {}) == 12 and chunk_size(48, 2, {}) == 6   # 4 tasks per thread
