@@ -174,8 +174,11 @@ def make_client(scheduler: str | None = None, workers: int | None = None, proces
     from distributed import Client, LocalCluster
     if scheduler:
         return Client(scheduler), None
+    # no dashboard; the scheduler's HTTP routes (health, metrics) on a free
+    # port rather than 8787, which another cluster may hold
     cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
-                           processes=processes, dashboard_address=None, silence_logs=logging.CRITICAL)
+                           processes=processes, dashboard_address=None, silence_logs=logging.CRITICAL,
+                           scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     return Client(cluster), cluster
 
 

@@ -241,12 +241,21 @@ def test_chunk_size_keeps_a_few_tasks_per_thread():
 
 
 def test_cli_exit_status_when_cases_end_early(tmp_path, sweep_fmu, capsys):
+    """Exit 1 when cases end early; here on a worker process (--processes),
+    which gives a serial run's rows."""
     desc = write(tmp_path, ROLLING)
-    out = tmp_path / "r.parquet"
-    assert main(["run", str(desc), "-o", str(out), "--fmu", str(sweep_fmu), "--serial", "--no-progress"]) == 1
-    err = capsys.readouterr().err
-    assert "2 of 5 cases ended early (2 rolled_over)" in err
+    out, serial = tmp_path / "r.parquet", tmp_path / "s.parquet"
+    assert main(["run", str(desc), "-o", str(out), "--fmu", str(sweep_fmu), "--workers", "1", "--processes",
+                 "--no-progress"]) == 1
+    captured = capsys.readouterr()
+    assert "2 of 5 cases ended early (2 rolled_over)" in captured.err
+    assert "process-tree CPU" in captured.out
     assert len(store.read_result(out)) == 5
+    import os
+    pids = {w.split("/")[0].rsplit(":", 1)[1] for w in store.read_result(out)["worker"]}
+    assert len(pids) == 1 and str(os.getpid()) not in pids, "a worker process ran the cases"
+    assert main(["run", str(desc), "-o", str(serial), "--fmu", str(sweep_fmu), "--serial", "--no-progress"]) == 1
+    pd.testing.assert_frame_equal(rows(out), rows(serial), check_exact=True)
 
 
 OUT_OF_RANGE = [
