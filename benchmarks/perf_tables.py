@@ -184,9 +184,10 @@ def sweep(quick: bool) -> dict:
     if not cli:
         cli.append(f"| (failed) | | | | | | {cmd} |")
     speedup = lines_with(out, "sweep-cli speedup_2_over_1=")
-    speedup_text = (f"Two workers over one, cases per wall second while running: {speedup[0]['speedup_2_over_1']:.2f} x, "
-                    f"at a load average of {speedup[0]['load_average']:.2f} (a wall-time ratio: it means something "
-                    "on idle cores only)." if speedup else "Two workers over one: (not measured).")
+    speedup_text = ("Two workers over one, cases per wall second while running: "
+                    f"{speedup[0]['speedup_2_over_1']:.2f} x, at a load average of {speedup[0]['load_average']:.2f} "
+                    "(a wall-time ratio: it means something on idle cores only)." if speedup
+                    else "Two workers over one: (not measured).")
     labels = {"stepwise": "5 000 fmi2DoStep of 1 ms, 9 outputs read at each",
               "summary": "3 fmi2DoStep per case, summary outputs read at the end"}
     rows = []

@@ -62,6 +62,9 @@ def cmd_check(a) -> int:
 
 def cmd_run(a) -> int:
     from .runner import run_sweep
+    if a.processes and (a.serial or a.scheduler):
+        raise UsageError(f"--processes is for the embedded LocalCluster, not with "
+                         f"{'--serial' if a.serial else '--scheduler'}")
     fmu = _fmu(a)
     sw = _load(a, fmu)
     output = Path(a.output) if a.output else Path(f"{sw.name}.parquet")
@@ -141,7 +144,8 @@ def parser() -> argparse.ArgumentParser:
     g = r.add_mutually_exclusive_group()
     g.add_argument("--scheduler", metavar="ADDRESS", help="use an existing Dask scheduler (tcp://host:8786)")
     g.add_argument("--serial", action="store_true", help="run in this process, without Dask")
-    r.add_argument("--workers", type=positive_int, help="LocalCluster workers, one thread each (default: one per core)")
+    r.add_argument("--workers", type=positive_int,
+                   help="LocalCluster workers, one thread each (default: one per core)")
     r.add_argument("--processes", action="store_true",
                    help="LocalCluster workers as processes (isolated) rather than threads of this process")
     r.add_argument("--cases-per-task", type=positive_int,

@@ -90,7 +90,8 @@ def _runner(digest: str) -> CaseRunner:
     r = runners.get(digest)
     if r is None:
         # one unpacked copy and one XML parse per process, shared by its threads
-        r = runners[digest] = CaseRunner(fmu=unpacked_fmu(digest), instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
+        r = runners[digest] = CaseRunner(fmu=unpacked_fmu(digest),
+                                         instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
         from distributed import get_worker
         r.worker += f"/{get_worker().name}"  # threads of one process are told apart by their worker
         with _LOCK:
@@ -216,8 +217,8 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
     ``client`` (a distributed Client) overrides scheduler/workers; ``serial``
     runs in this process without Dask; ``processes`` makes the embedded
     LocalCluster's workers processes rather than threads; ``cases_per_task``
-    overrides :func:`chunk_size`. ``limit`` stops
-    after that many new cases (to test resumption). The result carries the
+    overrides :func:`chunk_size`. ``limit`` stops after that many new cases
+    (to test resumption). The result carries the
     process tree's CPU (this process and its children: scheduler, workers)
     spent starting (``cpu_startup_s``) and running the cases (``cpu_run_s``)."""
     from tqdm import tqdm

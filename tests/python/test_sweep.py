@@ -283,7 +283,8 @@ def test_out_of_range_values_are_rejected_before_anything_runs(tmp_path, sweep_f
     assert not out.exists() and not store.parts_dir(out).exists()
 
 
-@pytest.mark.parametrize("opt", [["--limit", "-1"], ["--limit", "0"], ["--workers", "0"], ["--flush-every", "0"]])
+@pytest.mark.parametrize("opt", [["--limit", "-1"], ["--limit", "0"], ["--workers", "0"], ["--flush-every", "0"],
+                                 ["--cases-per-task", "0"]])
 def test_non_positive_counts_are_usage_errors(tmp_path, sweep_fmu, opt, capsys):
     p = write(tmp_path, SMALL)
     with pytest.raises(SystemExit) as e:
@@ -291,6 +292,16 @@ def test_non_positive_counts_are_usage_errors(tmp_path, sweep_fmu, opt, capsys):
     assert e.value.code == 2
     err = capsys.readouterr().err
     assert "expected a whole number > 0" in err and err.count("\n") == 1
+    assert not (tmp_path / "x.parquet").exists()
+
+
+@pytest.mark.parametrize("opt", [["--serial"], ["--scheduler", "tcp://127.0.0.1:1"]])
+def test_processes_without_the_embedded_cluster_is_a_usage_error(tmp_path, sweep_fmu, opt, capsys):
+    p = write(tmp_path, SMALL)
+    assert main(["run", str(p), "-o", str(tmp_path / "x.parquet"), "--fmu", str(sweep_fmu), "--processes",
+                 *opt]) == 2
+    err = capsys.readouterr().err
+    assert "--processes is for the embedded LocalCluster" in err and err.count("\n") == 1
     assert not (tmp_path / "x.parquet").exists()
 
 
