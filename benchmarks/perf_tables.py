@@ -9,7 +9,7 @@ it (run through `benchmarks/run`):
   throughput  benchmarks/throughput.py            native / C / fmpy
   sweep       benchmarks/sweep_throughput.py      cases/s per core
 
-    benchmarks/run [--quick] [--native] [--write-readme]
+    benchmarks/run [--quick] [--native] [--write-readme] [--only-sweep]
 
 --quick shortens every measurement (a smoke run; figures are rougher),
 --native builds the FMU for this machine only (fmu-build --native) instead
@@ -17,7 +17,8 @@ of the shipped glibc 2.17 build, --write-readme replaces the section of
 docs/performance.md between the `perf-tables` markers with the output and
 the README's two-line summary (between the `perf-summary` markers) with one
 drawn from it; --write-summary rewrites that summary from the tables already
-in docs/performance.md, running nothing. A benchmark that
+in docs/performance.md, running nothing; --only-sweep measures the sweep
+alone (and with --write-readme replaces only its section). A benchmark that
 fails is reported as such in its table and makes the exit status 1.
 """
 
@@ -168,9 +169,25 @@ def throughput(quick: bool) -> list:
     return rows, breakdown
 
 
-def sweep(quick: bool) -> list:
-    out = run([PY, "benchmarks/sweep_throughput.py", "--cases", "12" if quick else "48"], "sweep")
+def sweep(quick: bool) -> dict:
+    """The sweep CLI's rows (process-tree CPU), its 2-over-1 speed-up, and
+    the FMU-alone rows under it."""
+    out = run([PY, "benchmarks/sweep_throughput.py", "--cases", "12" if quick else "48",
+               "--repeat", "1" if quick else "3"], "sweep")
     cmd = "`benchmarks/sweep_throughput.py`"
+    cli = []
+    for r in lines_with(out, "sweep-cli workers="):
+        w = int(r["workers"])
+        cli.append(f"| `python -m sweep run`, {w} worker{'s' if w > 1 else ''} | {r['cases_per_cpu_s']:.1f} | "
+                   f"{r['cpu_ms_per_case']:.1f} ms | {r['cases_per_s']:.1f} | {r['fixed_cpu_s']:.2f} s | "
+                   f"{r['process_cpu_s']:.2f} s, {r['process_cases_per_cpu_s']:.1f} | {cmd} |")
+    if not cli:
+        cli.append(f"| (failed) | | | | | | {cmd} |")
+    speedup = lines_with(out, "sweep-cli speedup_2_over_1=")
+    speedup_text = ("Two workers over one, cases per wall second while running: "
+                    f"{speedup[0]['speedup_2_over_1']:.2f} x, at a load average of {speedup[0]['load_average']:.2f} "
+                    "(a wall-time ratio: it means something on idle cores only)." if speedup
+                    else "Two workers over one: (not measured).")
     labels = {"stepwise": "5 000 fmi2DoStep of 1 ms, 9 outputs read at each",
               "summary": "3 fmi2DoStep per case, summary outputs read at the end"}
     rows = []
@@ -185,7 +202,7 @@ def sweep(quick: bool) -> list:
             rows.append(f"| {l} | | | | | | {cmd} |")
     if not rows:
         rows.append(f"| (failed) | | | | | | {cmd} |")
-    return rows
+    return {"cli": cli, "speedup": speedup_text, "model": rows}
 
 
 def machine() -> str:
@@ -215,10 +232,14 @@ def summary(tables: str) -> str:
     instructions = _cell(tables, "fmi2DoStep alone", 1)
     native_rt = _cell(tables, "native model (`study::run_case`)", 3)
     fmpy_rt = _cell(tables, "FMU from fmpy", 3)
-    per_cpu_s = _cell(tables, "3 fmi2DoStep per case, summary outputs read at the end | 1 |", 5)
+    per_cpu_s = _cell(tables, "`python -m sweep run`, 1 worker |", 1)
+    per_cpu_s_2 = _cell(tables, "`python -m sweep run`, 2 workers |", 1)
+    startup_s = _cell(tables, "`python -m sweep run`, 1 worker |", 4)
     return (f"One 1 ms step costs {step_us} natively ({instructions} instructions in fmi2DoStep): the paper's 5 s "
             f"case runs {native_rt} x faster than real time natively and {fmpy_rt} x from an fmpy loop.\n"
-            f"A sweep through the FMU runs about {per_cpu_s} five-second firing cases per CPU second "
+            f"The sweep CLI (`python -m sweep run`, Dask) runs the paper's 48 five-second firing cases at "
+            f"{per_cpu_s} cases per CPU second of its whole process tree with 1 worker, {per_cpu_s_2} with 2, "
+            f"plus {startup_s} of CPU to start and end "
             f"(all tables, machine and commands: [docs/performance.md](docs/performance.md)).\n")
 
 
@@ -236,6 +257,62 @@ def write_summary() -> None:
                                SUMMARY_BEGIN + "\n" + summary(tables) + SUMMARY_END, README))
 
 
+SWEEP_SECTION_START = "The sweep CLI end to end:"
+LEGACY_SWEEP_SECTION_START = "Sweeps through the FMU ("  # its heading before the CLI's rows
+
+
+def sweep_section(quick: bool, t: dict) -> list:
+    """The Markdown of the sweep tables (from sweep())."""
+    return [
+        f"The sweep CLI end to end: `python -m sweep run` on {'12' if quick else '48'} firing cases of 5 s "
+        "(`sweep/examples/bench.toml`: bearings 0-345 deg in 15 deg steps at 40 and 60 km/h; "
+        "--quick: 60 deg steps) on its embedded Dask LocalCluster, Parquet output; the CPU is that of the "
+        "whole process tree (the CLI with its scheduler and workers), best of the runs; running the cases is "
+        "from the workers holding the FMU to the last row; the fixed CPU is the rest of the whole process "
+        "from exec to exit (Python, the imports, the description's check, the cluster, shipping the FMU, "
+        "merging the output, shutting down):",
+        "",
+        "| run | cases per CPU second, running the cases | CPU per case | cases/s | fixed CPU "
+        "| whole process: CPU, cases per CPU second | command |",
+        "|---|---|---|---|---|---|---|",
+        *t["cli"],
+        "",
+        t["speedup"],
+        "",
+        "The FMU alone under it (the same cases in a multiprocessing pool, no Dask, no output: one FMU "
+        "instance per worker process, fmi2Reset between cases; cases/s over the slowest worker's stepping "
+        "time; on a loaded machine the CPU time per case is the figure that carries over):",
+        "",
+        "| driving a case | workers | cases/s | cases/s per worker | CPU per case | cases per CPU second | command |",
+        "|---|---|---|---|---|---|---|",
+        *t["model"],
+    ]
+
+
+def rerun_sweep_section(quick: bool, write: bool) -> None:
+    """Measure the sweep again and print its section; with WRITE replace it
+    in docs/performance.md (from its first line to the end marker) and
+    redraw the README's summary, leaving the other tables as they are."""
+    load0 = os.getloadavg()[0]
+    lines = sweep_section(quick, sweep(quick))
+    lines[0] = lines[0][:-1] + f" (measured by `benchmarks/run --only-sweep`, load average {load0:.2f} " \
+        f"before and {os.getloadavg()[0]:.2f} after):"
+    text = "\n".join(lines)
+    print(text)
+    if write:
+        doc = TABLES_DOC.read_text()
+        head, tail = doc.split(END, 1)
+        starts = [h for h in (SWEEP_SECTION_START, LEGACY_SWEEP_SECTION_START) if h in head]
+        if not starts:
+            raise SystemExit("benchmarks/run: docs/performance.md has no sweep section to replace: run "
+                             "benchmarks/run --write-readme")
+        head = head[:head.rindex(starts[0])]
+        TABLES_DOC.write_text(head + text + "\n" + END + tail)
+        write_summary()
+        print("benchmarks/run: the sweep section of docs/performance.md and the README's summary updated",
+              file=sys.stderr)
+
+
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--quick", action="store_true", help="short measurements (smoke run)")
@@ -244,7 +321,12 @@ def main() -> int:
                    help="write the tables into docs/performance.md and their summary into the README")
     p.add_argument("--write-summary", action="store_true",
                    help="only rewrite the README's summary from docs/performance.md (runs nothing)")
+    p.add_argument("--only-sweep", action="store_true",
+                   help="measure only the sweep (with --write-readme: replace only its section)")
     a = p.parse_args()
+    if a.only_sweep:
+        rerun_sweep_section(a.quick, a.write_readme)
+        return 1 if failures else 0
     if a.write_summary:
         write_summary()
         print("benchmarks/run: README.md summary rewritten from docs/performance.md", file=sys.stderr)
@@ -302,14 +384,7 @@ def main() -> int:
         "|---|---|---|",
         *tables["tp"][1],
         "",
-        f"Sweeps through the FMU ({'12' if a.quick else '48'} firing cases of 5 s from the grid of bearings "
-        "0-345 deg in 15 deg steps at 40 and 60 km/h; one FMU instance per worker process, fmi2Reset "
-        "between cases; cases/s over the slowest worker's stepping time; on a loaded machine the "
-        "CPU time per case is the figure that carries over):",
-        "",
-        "| driving a case | workers | cases/s | cases/s per worker | CPU per case | cases per CPU second | command |",
-        "|---|---|---|---|---|---|---|",
-        *tables["sweep"],
+        *sweep_section(a.quick, tables["sweep"]),
         END,
     ]
     text = "\n".join(md) + "\n"

@@ -5,12 +5,25 @@ Both this package (a zip, ``Client.upload_file``) and the FMU (distributed's
 ``UploadFile`` worker plugin, named by the FMU's hash) are sent to the
 workers, present and future (a restarted worker gets them again), so a remote
 cluster needs neither this source tree nor a shared file system, only the
-third-party packages. Each worker keeps one :class:`~sweep.fmu.CaseRunner`
-per worker thread (one per worker with the LocalCluster's one thread per
-worker), made on its first case and reset between cases. Cases are submitted
-in chunks (several cases per task, so that Dask's cost per task stays small
-next to cases of a few milliseconds) through a bounded window of in-flight
-futures, and rows are written as they complete (see store.py).
+third-party packages (workers that are threads of this process get only the
+FMU: the code is here). Each worker process unpacks the FMU once, before the
+cases, and keeps one :class:`~sweep.fmu.CaseRunner` (one FMU instance) per
+worker thread, made on its first case and reset between cases. Cases are
+submitted in chunks (about 4 tasks per worker thread, so that the
+scheduler's cost per task stays off the hot path) through a bounded window
+of in-flight futures, and rows are written as they complete (see store.py).
+
+The embedded LocalCluster's workers are threads of this process by default:
+the FMU's calls go through ctypes, which releases the GIL, and its instances
+share no unguarded state (the Rust library keeps a simulation in its
+instance; what instances share, counters and caches, is atomic or locked),
+so two instances step in parallel on two cores, without a worker
+interpreter per core to start and import Dask
+and without pickling the rows between processes. ``processes=True``
+(``--processes``) makes each worker a process of its own, which isolates the
+cases of one worker from a crash of another's. The cluster's periodic
+housekeeping is made rare (:data:`QUIET_CLUSTER`): it costs CPU for every
+second the sweep runs.
 """
 
 from __future__ import annotations
@@ -18,17 +31,21 @@ from __future__ import annotations
 import hashlib
 import logging
 import os
+import socket
 import sys
 import threading
 import time
 from pathlib import Path
 
+from avfmu import metrics as M
+
 from . import store
-from .fmu import CaseRunner
+from .fmu import RESULT_COLUMNS, CaseRunner
 
 # --- worker side -------------------------------------------------------------------
 _LOCAL = threading.local()        # per thread: digest -> CaseRunner
 _ALL_RUNNERS: list = []           # every runner of this process (for worker_stats)
+_UNPACKED: dict = {}              # per process: digest -> avfmu Fmu (unpacked once)
 _LOCK = threading.Lock()
 
 
@@ -36,13 +53,32 @@ def fmu_file_name(digest: str) -> str:
     return f"sweep-{digest}.fmu"
 
 
-def worker_fmu_path(digest: str) -> Path:
-    """Where ship_fmu put the FMU with this digest on this worker."""
+def worker_fmu_path(digest: str, worker=None) -> Path:
+    """Where ship_fmu put the FMU with this digest on WORKER (default: the
+    worker running this task)."""
     from distributed import get_worker
-    path = Path(get_worker().local_directory) / fmu_file_name(digest)
+    path = Path((worker or get_worker()).local_directory) / fmu_file_name(digest)
     if not path.is_file():
         raise RuntimeError(f"{path.name} is not on this worker (its UploadFile plugin did not run)")
     return path
+
+
+def unpacked_fmu(digest: str, worker=None):
+    """This process's unpacked copy of the FMU with this digest (its archive
+    extracted and its modelDescription.xml parsed once per process)."""
+    with _LOCK:
+        fmu = _UNPACKED.get(digest)
+        if fmu is None:
+            from avfmu.instance import Fmu
+            fmu = _UNPACKED[digest] = Fmu(worker_fmu_path(digest, worker))
+        return fmu
+
+
+def prepare_worker(digest: str, dask_worker=None) -> int:
+    """Run on every worker before the cases (client.run, which passes
+    dask_worker): unpack the FMU, so that the first cases do not pay for it."""
+    unpacked_fmu(digest, dask_worker)
+    return os.getpid()
 
 
 def _runner(digest: str) -> CaseRunner:
@@ -53,23 +89,54 @@ def _runner(digest: str) -> CaseRunner:
         runners = _LOCAL.runners = {}
     r = runners.get(digest)
     if r is None:
-        path = worker_fmu_path(digest)
-        r = runners[digest] = CaseRunner(path, instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
+        # one unpacked copy and one XML parse per process, shared by its threads
+        r = runners[digest] = CaseRunner(fmu=unpacked_fmu(digest),
+                                         instance_name=f"sweep-{os.getpid()}-{threading.get_ident()}")
+        from distributed import get_worker
+        r.worker += f"/{get_worker().name}"  # threads of one process are told apart by their worker
         with _LOCK:
             _ALL_RUNNERS.append((digest, r))
     return r
 
 
 def run_cases(digest: str, chunk: list, simulation: dict) -> list[dict]:
-    """The task: a chunk of (index, case id, params) on this worker's reused FMU instance."""
-    r = _runner(digest)
-    return [{"case_index": i, "case_id": cid, **p, **r.run(p, simulation)} for i, cid, p in chunk]
+    """The task: a chunk of (index, case id, params) on this worker's reused
+    FMU instance. A case that raises is a failed row, and the cases after it
+    in the chunk run on a new instance: one case never costs the others."""
+    rows = []
+    for i, cid, p in chunk:
+        r = _runner(digest)
+        try:
+            row = r.run(p, simulation)
+        except Exception as e:
+            row = {c[0]: None for c in RESULT_COLUMNS}
+            row.update(M.empty())
+            row.update(outcome="failed", outcome_time_s=0.0, stepping="none", elapsed_s=0.0, cpu_s=0.0,
+                       outcome_reason=f"the case raised {type(e).__name__}: {e}", worker=r.worker)
+            _discard_runner(digest)
+        rows.append({"case_index": i, "case_id": cid, **p, **row})
+    return rows
 
 
-def chunk_size(n_cases: int, n_threads: int, simulation: dict) -> int:
-    """Cases per task: about 8 tasks per worker thread, at most 32 cases (a
-    task's rows are written when it ends), at least 1."""
-    return max(1, min(32, n_cases // max(1, 8 * n_threads)))
+def _discard_runner(digest: str) -> None:
+    """Forget this thread's runner (after a case raised in it: its instance is
+    in an unknown state); the next case makes a new one."""
+    r = getattr(_LOCAL, "runners", {}).pop(digest, None)
+    if r is not None:
+        try:
+            r.close()
+        except Exception:
+            pass
+
+
+def chunk_size(n_cases: int, n_threads: int, simulation: dict, cases_per_task: int | None = None) -> int:
+    """Cases per task: about 4 tasks per worker thread (enough to even out
+    the threads' ends, few enough that the scheduler's cost per task stays
+    off the hot path), at most 32 cases (a task's rows are written when it
+    ends), at least 1; CASES_PER_TASK when given."""
+    if cases_per_task:
+        return cases_per_task
+    return max(1, min(32, -(-n_cases // max(1, 4 * n_threads))))
 
 
 def worker_stats() -> dict:
@@ -87,15 +154,52 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def make_client(scheduler: str | None = None, workers: int | None = None):
+#: Dask settings for the embedded LocalCluster: its periodic housekeeping,
+#: which costs CPU for every second the sweep runs, whatever the cases do,
+#: made rare or switched off where a sweep of equal short tasks has no use
+#: for it
+QUIET_CLUSTER = {
+    "distributed.worker.profile.enabled": False,   # a stack sample of every worker thread every 10 ms
+    "distributed.admin.tick.interval": "1s",       # the event loop's blocked-loop check, every 20 ms
+    "distributed.admin.system-monitor.interval": "2s",  # psutil readings, every 500 ms
+    "distributed.admin.system-monitor.gil.enabled": False,
+    "distributed.worker.memory.monitor-interval": "1s",  # every 100 ms; a case holds a few kB
+    "distributed.scheduler.work-stealing": False,  # equal chunks through a bounded window balance already
+}
+
+
+def make_client(scheduler: str | None = None, workers: int | None = None, processes: bool = False):
     """A distributed Client: to SCHEDULER, or to a new LocalCluster of
-    WORKERS single-threaded worker processes (default: one per core)."""
+    WORKERS single-threaded workers (default: one per core), threads of this
+    process or, with PROCESSES, worker processes."""
     from distributed import Client, LocalCluster
     if scheduler:
         return Client(scheduler), None
+    # no dashboard; the scheduler's HTTP routes (health, metrics) on a free
+    # port rather than 8787, which another cluster may hold
     cluster = LocalCluster(n_workers=workers or default_workers(), threads_per_worker=1,
-                           processes=True, dashboard_address=None, silence_logs=logging.CRITICAL)
+                           processes=processes, dashboard_address=None, silence_logs=logging.CRITICAL,
+                           scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
     return Client(cluster), cluster
+
+
+def tree_cpu_s() -> float | None:
+    """CPU seconds (user + system) of this process and its descendants so far:
+    the living ones' own times and the reaped ones' (their parents' children
+    times). None without psutil."""
+    try:
+        import psutil
+    except ImportError:  # pragma: no cover - psutil comes with distributed
+        return None
+    me = psutil.Process()
+    total = 0.0
+    for p in [me, *me.children(recursive=True)]:
+        try:
+            t = p.cpu_times()
+        except psutil.Error:  # ended between the listing and the reading
+            continue
+        total += t.user + t.system + t.children_user + t.children_system
+    return total
 
 
 class Result:
@@ -104,14 +208,19 @@ class Result:
 
 
 def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str | None = None,
-              workers: int | None = None, serial: bool = False, client=None,
+              workers: int | None = None, serial: bool = False, client=None, processes: bool = False,
+              cases_per_task: int | None = None,
               progress: bool = True, retry_failed: bool = False, flush_every: int = 50,
               limit: int | None = None, out=sys.stderr) -> Result:
     """Run the cases of SWEEP not yet in OUTPUT; returns a summary.
 
     ``client`` (a distributed Client) overrides scheduler/workers; ``serial``
-    runs in this process without Dask. ``limit`` stops after that many new
-    cases (to test resumption)."""
+    runs in this process without Dask; ``processes`` makes the embedded
+    LocalCluster's workers processes rather than threads; ``cases_per_task``
+    overrides :func:`chunk_size`. ``limit`` stops after that many new cases
+    (to test resumption). The result carries the
+    process tree's CPU (this process and its children: scheduler, workers)
+    spent starting (``cpu_startup_s``) and running the cases (``cpu_run_s``)."""
     from tqdm import tqdm
 
     output = Path(output)
@@ -137,7 +246,7 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
             bar.set_postfix(failed=counts["failed"], refresh=False)
 
     t0 = time.perf_counter()
-    state = {"workers": 1}
+    state = {"workers": 1, "cpu0": tree_cpu_s()}
     interrupted = False
     own = None
     try:
@@ -145,17 +254,22 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
             pass  # nothing left: no cluster, no FMU
         elif serial:
             runner = CaseRunner(fmu_path)
-            state["t_run"] = time.perf_counter()
+            state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()
             try:
                 for i, cid, p in todo:
                     take({"case_index": i, "case_id": cid, **p, **runner.run(p, sim)})
             finally:
                 runner.close()
         else:
-            if client is None:
-                client, cluster = make_client(scheduler, workers)
-                own = (client, cluster)
-            interrupted = _run_dask(client, fmu_path, todo, sim, take, state)
+            import dask
+            import distributed  # noqa: F401  (its defaults first: set() would drop keys it adds)
+            with dask.config.set(QUIET_CLUSTER if client is None and not scheduler else {}):
+                if client is None:
+                    client, cluster = make_client(scheduler, workers, processes)
+                    own = (client, cluster)
+                interrupted = _run_dask(client, fmu_path, todo, sim, take, state, cases_per_task)
+        # the cases' end, before the cluster's shut-down
+        state["t_end"], state["cpu_end"] = time.perf_counter(), tree_cpu_s()
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -167,14 +281,18 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
                 own[1].close()
     t_end = time.perf_counter()
     wall = t_end - t0
-    run_s = t_end - state.get("t_run", t0)
+    run_s = state.get("t_end", t_end) - state.get("t_run", t0)
     n_new = counts["ok"] + counts["failed"]
+    cpu = [state.get(k) for k in ("cpu0", "cpu_run", "cpu_end")]
+    cpu_startup = cpu[1] - cpu[0] if None not in cpu[:2] else None
+    cpu_run = cpu[2] - cpu[1] if None not in cpu[1:] else None
     complete = not interrupted and skipped + n_new == len(sweep.cases)
     units = store.column_units(sweep, _variables(fmu_path)) if complete and fmt == "csv" else None
     rows = store.finalize(output, fmt, schema, units) if complete else None
     return Result(total=len(sweep.cases), skipped=skipped, run=n_new, ok=counts["ok"],
                   failed=counts["failed"], wall_s=wall, workers=state["workers"],
                   run_s=run_s, rate=n_new / run_s if run_s > 0 else 0.0, complete=complete,
+                  cpu_startup_s=cpu_startup, cpu_run_s=cpu_run,
                   interrupted=interrupted, rows=rows, output=output, format=fmt)
 
 
@@ -224,6 +342,14 @@ def ship_package(client, packages=("sweep", "avfmu")) -> str:
     return zpath.name
 
 
+def workers_in_this_process(client) -> bool:
+    """Every worker of CLIENT is a thread of this process (a LocalCluster
+    without processes)."""
+    # a lambda travels by value: a remote worker need not import this module
+    where = client.run(lambda: (__import__("socket").gethostname(), __import__("os").getpid()))
+    return bool(where) and set(where.values()) == {(socket.gethostname(), os.getpid())}
+
+
 def ship_fmu(client, fmu_path: Path) -> str:
     """Put the FMU into every worker's local directory; returns its digest."""
     import shutil
@@ -242,18 +368,20 @@ def ship_fmu(client, fmu_path: Path) -> str:
     return digest
 
 
-def _run_dask(client, fmu_path: Path, todo, sim, take, state):
+def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=None):
     import signal
 
     from distributed import as_completed
 
-    ship_package(client)
+    if not workers_in_this_process(client):
+        ship_package(client)  # (in this process the code is here: loading the zip would reload it)
     digest = ship_fmu(client, fmu_path)
+    client.run(prepare_worker, digest)
     nthreads = sum(client.nthreads().values()) or 1
     state["workers"] = nthreads
-    state["t_run"] = time.perf_counter()  # cluster up, FMU on the workers
+    state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()  # cluster up, FMU on the workers
     window = max(4, 2 * nthreads)
-    size = chunk_size(len(todo), nthreads, sim)
+    size = chunk_size(len(todo), nthreads, sim, cases_per_task)
     pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
     meta = {}
     stop = {"flag": False}

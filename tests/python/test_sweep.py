@@ -115,7 +115,8 @@ def test_dask_two_workers_rows_equal_serial_rows(tmp_path, sweep_fmu, capsys):
 def test_rolled_over_case_is_recorded_not_fatal(tmp_path, sweep_fmu, variables, client):
     """Two cases roll over: their rows carry the outcome, the time, the FMU's
     reason and the metrics up to then; the others (on the same, reset
-    instances) equal a serial run's."""
+    instances) equal a serial run's. On worker processes (the client
+    fixture), which get the code shipped."""
     sw = specmod.parse(tomllib.loads(ROLLING), variables)
     r = run_sweep(sw, sweep_fmu, tmp_path / "f.parquet", client=client, progress=False, flush_every=2)
     assert r.complete and r.ok == 3 and r.failed == 2
@@ -148,13 +149,113 @@ def test_rolled_over_case_is_recorded_not_fatal(tmp_path, sweep_fmu, variables, 
     assert sum(n for runners in per_worker for (_, _, n) in runners) >= 5
 
 
+@pytest.mark.parametrize("cases_per_task", [1, 5])
+def test_batched_tasks_equal_one_case_tasks_and_serial(tmp_path, sweep_fmu, variables, cases_per_task):
+    """All five ROLLING cases in one task, or one case per task, on the
+    embedded cluster's thread worker: the same rows as a serial run, bit
+    for bit; the cases after the two roll-overs in the batch complete on the
+    same (reset) instance."""
+    sw = specmod.parse(tomllib.loads(ROLLING), variables)
+    out = tmp_path / f"batch{cases_per_task}.parquet"
+    r = run_sweep(sw, sweep_fmu, out, workers=1, cases_per_task=cases_per_task, progress=False)
+    assert r.complete and r.ok == 3 and r.failed == 2
+    assert r.cpu_run_s is not None and r.cpu_startup_s is not None
+    serial = tmp_path / "serial.parquet"
+    assert run_sweep(sw, sweep_fmu, serial, serial=True, progress=False).complete
+    pd.testing.assert_frame_equal(rows(out), rows(serial), check_exact=True)
+    assert list(store.read_result(out)["outcome"]) == ["completed", "rolled_over", "completed", "rolled_over",
+                                                       "completed"]
+
+
+def test_a_case_that_raises_fails_alone_in_its_batch(tmp_path, sweep_fmu, variables, monkeypatch):
+    """A case whose run raises (here a stand-in fault in the runner) is a
+    failed row naming the exception; the other cases of its task run on and
+    equal a serial run's rows."""
+    from sweep import fmu as fmumod
+    real_run = fmumod.CaseRunner.run
+
+    def flaky(self, params, simulation):
+        if params.get("custom_projectile_mass") == 6.8:
+            raise RuntimeError("stand-in fault")
+        return real_run(self, params, simulation)
+
+    sw = specmod.parse(tomllib.loads(ROLLING), variables)
+    serial = tmp_path / "serial.parquet"
+    assert run_sweep(sw, sweep_fmu, serial, serial=True, progress=False).complete
+    monkeypatch.setattr(fmumod.CaseRunner, "run", flaky)  # the workers are threads of this process
+    out = tmp_path / "flaky.parquet"
+    r = run_sweep(sw, sweep_fmu, out, workers=1, cases_per_task=5, progress=False)
+    assert r.complete and r.ok == 2 and r.failed == 3
+    df, ref = rows(out), rows(serial)
+    bad = df["custom_projectile_mass"] == 6.8
+    assert df.loc[bad, "outcome"].tolist() == ["failed"]
+    assert "RuntimeError: stand-in fault" in df.loc[bad, "outcome_reason"].iloc[0]
+    # (a null in the failed row makes a Boolean column nullable: values compared, not dtypes)
+    pd.testing.assert_frame_equal(df[~bad], ref[~bad], check_exact=True, check_dtype=False)
+
+
+# the hull's outputs (the turret's own, and aim outputs, depend on the bearing by definition)
+HULL_OUTPUTS = ["yaw_rate", "lateral_displacement", "yaw_angle", "sideslip_angle", "lateral_acceleration",
+                "longitudinal_speed", "longitudinal_position", "roll_angle", "pitch_angle", "heave",
+                "normal_load_fl", "normal_load_fr", "normal_load_rl", "normal_load_rr", "drive_torque",
+                "wheel_speed_fl", "wheel_speed_rr", "slip_angle_fl", "slip_ratio_rr", "peak_abs_yaw_rate",
+                "peak_abs_roll_angle", "min_normal_load"]
+
+
+def test_the_run_before_the_shot_differs_between_bearings_only_in_the_turret(sweep_fmu):
+    """Why the sweep shares no pre-shot prefix between the bearings of the
+    paper's grid: before the shot the hull runs the same at every bearing,
+    bit for bit (no recoil, the turret at rest on its command), but the
+    turret is laid at t = 0, so the FMU state at the shot differs in the
+    turret's angle, which no FMI call can set."""
+    import math
+    import struct
+
+    from avfmu.instance import Fmu
+    with Fmu(sweep_fmu) as fmu:
+        at_shot = {}
+        for bearing_deg in (0.0, 90.0, 200.0):
+            inst = fmu.instance(f"prefix-{bearing_deg:g}")
+            try:
+                inst.initialize({"initial_speed": 60 / 3.6, "turret_bearing": math.radians(bearing_deg)},
+                                stop_time_s=5.0)
+                assert inst.do_step(inst.c, 0.0, 1.5, 1) == 0
+                at_shot[bearing_deg] = dict(zip(HULL_OUTPUTS + ["turret_angle"],
+                                                inst.get(*HULL_OUTPUTS, "turret_angle")))
+            finally:
+                inst.close()
+    ref = at_shot[0.0]
+    assert abs(ref["longitudinal_position"] - 1.5 * 60 / 3.6) < 1.0  # it did run 1.5 s
+    for bearing_deg, values in at_shot.items():
+        assert values["turret_angle"] == pytest.approx(math.radians(bearing_deg), abs=1e-12)
+        for name in HULL_OUTPUTS:  # bit for bit (a -0.0 against a 0.0 too)
+            assert struct.pack("<d", values[name]) == struct.pack("<d", ref[name]), \
+                (bearing_deg, name, values[name], ref[name])
+
+
+def test_chunk_size_keeps_a_few_tasks_per_thread():
+    from sweep.runner import chunk_size
+    assert chunk_size(48, 1, {}) == 12 and chunk_size(48, 2, {}) == 6   # 4 tasks per thread
+    assert chunk_size(5, 2, {}) == 1 and chunk_size(10_000, 2, {}) == 32
+    assert chunk_size(48, 2, {}, cases_per_task=48) == 48
+
+
 def test_cli_exit_status_when_cases_end_early(tmp_path, sweep_fmu, capsys):
+    """Exit 1 when cases end early; here on a worker process (--processes),
+    which gives a serial run's rows."""
     desc = write(tmp_path, ROLLING)
-    out = tmp_path / "r.parquet"
-    assert main(["run", str(desc), "-o", str(out), "--fmu", str(sweep_fmu), "--serial", "--no-progress"]) == 1
-    err = capsys.readouterr().err
-    assert "2 of 5 cases ended early (2 rolled_over)" in err
+    out, serial = tmp_path / "r.parquet", tmp_path / "s.parquet"
+    assert main(["run", str(desc), "-o", str(out), "--fmu", str(sweep_fmu), "--workers", "1", "--processes",
+                 "--no-progress"]) == 1
+    captured = capsys.readouterr()
+    assert "2 of 5 cases ended early (2 rolled_over)" in captured.err
+    assert "process-tree CPU" in captured.out
     assert len(store.read_result(out)) == 5
+    import os
+    pids = {w.split("/")[0].rsplit(":", 1)[1] for w in store.read_result(out)["worker"]}
+    assert len(pids) == 1 and str(os.getpid()) not in pids, "a worker process ran the cases"
+    assert main(["run", str(desc), "-o", str(serial), "--fmu", str(sweep_fmu), "--serial", "--no-progress"]) == 1
+    pd.testing.assert_frame_equal(rows(out), rows(serial), check_exact=True)
 
 
 OUT_OF_RANGE = [
@@ -182,7 +283,8 @@ def test_out_of_range_values_are_rejected_before_anything_runs(tmp_path, sweep_f
     assert not out.exists() and not store.parts_dir(out).exists()
 
 
-@pytest.mark.parametrize("opt", [["--limit", "-1"], ["--limit", "0"], ["--workers", "0"], ["--flush-every", "0"]])
+@pytest.mark.parametrize("opt", [["--limit", "-1"], ["--limit", "0"], ["--workers", "0"], ["--flush-every", "0"],
+                                 ["--cases-per-task", "0"]])
 def test_non_positive_counts_are_usage_errors(tmp_path, sweep_fmu, opt, capsys):
     p = write(tmp_path, SMALL)
     with pytest.raises(SystemExit) as e:
@@ -190,6 +292,16 @@ def test_non_positive_counts_are_usage_errors(tmp_path, sweep_fmu, opt, capsys):
     assert e.value.code == 2
     err = capsys.readouterr().err
     assert "expected a whole number > 0" in err and err.count("\n") == 1
+    assert not (tmp_path / "x.parquet").exists()
+
+
+@pytest.mark.parametrize("opt", [["--serial"], ["--scheduler", "tcp://127.0.0.1:1"]])
+def test_processes_without_the_embedded_cluster_is_a_usage_error(tmp_path, sweep_fmu, opt, capsys):
+    p = write(tmp_path, SMALL)
+    assert main(["run", str(p), "-o", str(tmp_path / "x.parquet"), "--fmu", str(sweep_fmu), "--processes",
+                 *opt]) == 2
+    err = capsys.readouterr().err
+    assert "--processes is for the embedded LocalCluster" in err and err.count("\n") == 1
     assert not (tmp_path / "x.parquet").exists()
 
 
