@@ -180,6 +180,15 @@
     <Float64 name="wheel_lift_rr" valueReference="145" description="Height above the road of the contact point of the tyre, rear right (0 on the ground)" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Length"/>
     <Boolean name="two_wheel_lift" valueReference="146" description="True while both wheels of one side are at least 50.8 mm off the road (NHTSA's two-wheel lift)" causality="output" variability="discrete" intermediateUpdate="true"/>
     <Float64 name="stability_margin" valueReference="147" description="Stability margin: the smallest gravity lever of the whole vehicle about the lines of its left, right, front and rear contact points (the vehicle tips over where it crosses zero moving out)" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Length"/>
+    <Float64 name="gun_azimuth" valueReference="160" description="Earth-frame azimuth of the gun barrel from the X axis (the hull's initial heading), positive to the left; continuous (yaw + turret angle on a level hull, not wrapped)" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Angle"/>
+    <Float64 name="gun_elevation" valueReference="161" description="Earth-frame elevation of the gun barrel above the horizontal, positive up (the barrel is level in the hull: the hull's roll and pitch tilt it)" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Angle"/>
+    <Float64 name="gun_azimuth_rate" valueReference="162" description="Rate of the barrel's earth-frame azimuth, from the hull's yaw, roll and pitch rates and the turret rate" causality="output" variability="continuous" intermediateUpdate="true" declaredType="AngularVelocity"/>
+    <Float64 name="gun_elevation_rate" valueReference="163" description="Rate of the barrel's earth-frame elevation, from the hull's yaw, roll and pitch rates and the turret rate" causality="output" variability="continuous" intermediateUpdate="true" declaredType="AngularVelocity"/>
+    <Float64 name="aim_error_azimuth" valueReference="164" description="Aim error in azimuth: barrel azimuth less that of the commanded line of fire (the commanded turret bearing laid from the hull's initial heading), wrapped to (-pi, pi], positive to the left" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Angle"/>
+    <Float64 name="aim_error_elevation" valueReference="165" description="Aim error in elevation: barrel elevation less that of the commanded line of fire (level), positive up" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Angle"/>
+    <Float64 name="muzzle_x" valueReference="166" description="Earth-frame position X of the muzzle" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Length"/>
+    <Float64 name="muzzle_y" valueReference="167" description="Earth-frame position Y of the muzzle" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Length"/>
+    <Float64 name="muzzle_z" valueReference="168" description="Height of the muzzle above the road plane (earth Z, up)" causality="output" variability="continuous" intermediateUpdate="true" declaredType="Length"/>
     <Float64 name="initial_speed" valueReference="200" description="Initial forward speed; the throttle is held at its cruise torque, the set speed of the optional governor (paper: 40 or 60 km/h)" causality="parameter" variability="fixed" initial="exact" declaredType="Velocity" min="0" max="40" start="11.11111111111111"/>
     <Enumeration name="ammunition" valueReference="201" description="Ammunition: 1 = 57 mm S-60, 2 = 75 mm KwK 42 (Table 2), 3 = custom (the custom_* parameters)" causality="parameter" variability="fixed" initial="exact" declaredType="Ammunition" start="2"/>
     <Int32 name="ammunition_number" valueReference="300" description="The round as an Integer, for importers that ignore Enumeration parameters (libcosim, ecos): 0 = as ammunition says, 1 = 57 mm S-60, 2 = 75 mm KwK 42, 3 = custom; other than 0 it overrides ammunition" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
@@ -230,6 +239,7 @@
     <Float64 name="gun.turret_max_torque" valueReference="241" description="Turret traverse drive torque limit (not in the paper)" causality="parameter" variability="fixed" initial="exact" declaredType="Torque" min="1" max="1000000" start="6000"/>
     <Float64 name="gun.turret_position_gain" valueReference="242" description="Position-loop gain of the traverse servo" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="0.001" max="1000" start="5"/>
     <Float64 name="gun.turret_rate_gain" valueReference="243" description="Rate-loop gain of the traverse servo" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="0.001" max="10000" start="40"/>
+    <Float64 name="gun.barrel_length" valueReference="340" description="Distance from the trunnion to the muzzle along the barrel (not in the paper: the 75 mm KwK 42's L/70 barrel, 70 x 75 mm)" causality="parameter" variability="fixed" initial="exact" declaredType="Length" min="0" max="12" start="5.25"/>
     <Float64 name="powertrain.max_drive_torque" valueReference="244" description="Maximum total drive torque at the front wheels (not in the paper)" causality="parameter" variability="fixed" initial="exact" declaredType="Torque" min="0" max="1000000" start="8000"/>
     <Float64 name="powertrain.max_power" valueReference="245" description="Maximum power at the wheels (not in the paper)" causality="parameter" variability="fixed" initial="exact" declaredType="Power" min="1" max="100000000" start="150000"/>
     <Float64 name="powertrain.speed_gain" valueReference="246" description="Proportional gain of the optional speed governor (0: throttle held, the paper's 'no driver input')" causality="parameter" variability="fixed" initial="exact" declaredType="TorquePerVelocity" min="0" max="1000000" start="0"/>
@@ -316,6 +326,15 @@
     <Output valueReference="145" dependencies=""/>
     <Output valueReference="146" dependencies=""/>
     <Output valueReference="147" dependencies=""/>
+    <Output valueReference="160" dependencies=""/>
+    <Output valueReference="161" dependencies=""/>
+    <Output valueReference="162" dependencies=""/>
+    <Output valueReference="163" dependencies=""/>
+    <Output valueReference="164" dependencies=""/>
+    <Output valueReference="165" dependencies=""/>
+    <Output valueReference="166" dependencies=""/>
+    <Output valueReference="167" dependencies=""/>
+    <Output valueReference="168" dependencies=""/>
     <InitialUnknown valueReference="100" dependencies=""/>
     <InitialUnknown valueReference="101" dependencies=""/>
     <InitialUnknown valueReference="102" dependencies=""/>
@@ -354,5 +373,14 @@
     <InitialUnknown valueReference="145" dependencies=""/>
     <InitialUnknown valueReference="146" dependencies=""/>
     <InitialUnknown valueReference="147" dependencies="207 208 214 215 216"/>
+    <InitialUnknown valueReference="160" dependencies="3"/>
+    <InitialUnknown valueReference="161" dependencies=""/>
+    <InitialUnknown valueReference="162" dependencies=""/>
+    <InitialUnknown valueReference="163" dependencies=""/>
+    <InitialUnknown valueReference="164" dependencies=""/>
+    <InitialUnknown valueReference="165" dependencies=""/>
+    <InitialUnknown valueReference="166" dependencies="3 220 340"/>
+    <InitialUnknown valueReference="167" dependencies="3 340"/>
+    <InitialUnknown valueReference="168" dependencies="222"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -413,386 +413,426 @@
       <Real declaredType="Length" unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
+    <ScalarVariable name="gun_azimuth" valueReference="160" description="Earth-frame azimuth of the gun barrel from the X axis (the hull's initial heading), positive to the left; continuous (yaw + turret angle on a level hull, not wrapped)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="gun_elevation" valueReference="161" description="Earth-frame elevation of the gun barrel above the horizontal, positive up (the barrel is level in the hull: the hull's roll and pitch tilt it)" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="gun_azimuth_rate" valueReference="162" description="Rate of the barrel's earth-frame azimuth, from the hull's yaw, roll and pitch rates and the turret rate" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="gun_elevation_rate" valueReference="163" description="Rate of the barrel's earth-frame elevation, from the hull's yaw, roll and pitch rates and the turret rate" causality="output" variability="continuous">
+      <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="aim_error_azimuth" valueReference="164" description="Aim error in azimuth: barrel azimuth less that of the commanded line of fire (the commanded turret bearing laid from the hull's initial heading), wrapped to (-pi, pi], positive to the left" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="aim_error_elevation" valueReference="165" description="Aim error in elevation: barrel elevation less that of the commanded line of fire (level), positive up" causality="output" variability="continuous">
+      <Real declaredType="Angle" unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="muzzle_x" valueReference="166" description="Earth-frame position X of the muzzle" causality="output" variability="continuous">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="muzzle_y" valueReference="167" description="Earth-frame position Y of the muzzle" causality="output" variability="continuous">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="muzzle_z" valueReference="168" description="Height of the muzzle above the road plane (earth Z, up)" causality="output" variability="continuous">
+      <Real declaredType="Length" unit="m"/>
+    </ScalarVariable>
+    <!-- index 70 -->
     <ScalarVariable name="initial_speed" valueReference="200" description="Initial forward speed; the throttle is held at its cruise torque, the set speed of the optional governor (paper: 40 or 60 km/h)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Velocity" unit="m/s" displayUnit="km/h" min="0" max="40" start="11.11111111111111"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 71 -->
     <ScalarVariable name="ammunition" valueReference="201" description="Ammunition: 1 = 57 mm S-60, 2 = 75 mm KwK 42 (Table 2), 3 = custom (the custom_* parameters)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Ammunition" start="2"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 72 -->
     <ScalarVariable name="ammunition_number" valueReference="300" description="The round as an Integer, for importers that ignore Enumeration parameters (libcosim, ecos): 0 = as ammunition says, 1 = 57 mm S-60, 2 = 75 mm KwK 42, 3 = custom; other than 0 it overrides ammunition" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 73 -->
     <ScalarVariable name="custom_projectile_mass" valueReference="202" description="Projectile mass m_m of the custom round (used when ammunition = 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="0.001" max="1000" start="6.8"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 74 -->
     <ScalarVariable name="custom_charge_mass" valueReference="203" description="Propellant charge mass m_w of the custom round (used when ammunition = 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="0" max="1000" start="2.41"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 75 -->
     <ScalarVariable name="custom_muzzle_velocity" valueReference="204" description="Muzzle velocity v_0 of the custom round (used when ammunition = 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Velocity" unit="m/s" min="1" max="3000" start="925"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 76 -->
     <ScalarVariable name="custom_cycle_time" valueReference="205" description="Functional cycle time t_FC of the custom round: recoil pulse length and burst interval (used when ammunition = 3)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.001" max="10" start="0.25"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 77 -->
     <ScalarVariable name="road_friction" valueReference="206" description="Road friction scale factor mu on the tyres' peak forces (1 = the dry asphalt of the tyre data)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="1.5" start="1"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 78 -->
     <ScalarVariable name="sprung_mass" valueReference="207" description="Sprung (body) mass m_b (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="100" max="20000" start="4210"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 79 -->
     <ScalarVariable name="wheel_mass" valueReference="208" description="Mass of each wheel (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="10" max="1000" start="50"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 80 -->
     <ScalarVariable name="yaw_inertia" valueReference="209" description="Yaw inertia I_z of the vehicle, turret included (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="2000" max="1000000" start="4700"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 81 -->
     <ScalarVariable name="roll_inertia" valueReference="210" description="Roll inertia of the sprung body (Table 1, 'Roll Inertia')" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="500" max="1000000" start="4300"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 82 -->
     <ScalarVariable name="pitch_inertia" valueReference="211" description="Pitch inertia of the sprung body (Table 1, 'Pitch Inertia')" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="1000" max="1000000" start="5000"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 83 -->
     <ScalarVariable name="wheel_inertia" valueReference="212" description="Spin inertia of each wheel (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="0.1" max="1000" start="15"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 84 -->
     <ScalarVariable name="tyre_radius" valueReference="213" description="Tyre rolling radius R_w (Table 1, printed 0.47 mm)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.1" max="2" start="0.47"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 85 -->
     <ScalarVariable name="cg_to_front_axle" valueReference="214" description="Distance l_f from the centre of gravity to the front axle (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.1" max="10" start="1.07"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 86 -->
     <ScalarVariable name="cg_to_rear_axle" valueReference="215" description="Distance l_r from the centre of gravity to the rear axle (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.1" max="10" start="2.23"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 87 -->
     <ScalarVariable name="track_width" valueReference="216" description="Track width t (Table 1, 'vehicle width')" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.8" max="5" start="1.9"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 88 -->
     <ScalarVariable name="tyre_stiffness" valueReference="217" description="Vertical tyre stiffness K_t (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" min="15000" max="100000000" start="100000"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 89 -->
     <ScalarVariable name="suspension_stiffness" valueReference="218" description="Suspension spring stiffness K_s (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" min="100" max="100000000" start="25000"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 90 -->
     <ScalarVariable name="suspension_damping" valueReference="219" description="Suspension damping C_s (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalDamping" unit="N.s/m" min="10" max="100000" start="8000"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 91 -->
     <ScalarVariable name="trunnion_offset" valueReference="220" description="Distance c_fire of the trunnion behind the centre of gravity (Table 1)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="-5" max="5" start="0.35"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 92 -->
     <ScalarVariable name="cg_height" valueReference="221" description="Height of the sprung mass's centre of gravity above the ground (not in the paper: a light 4x4 armoured hull, see the model documentation)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.5" max="3.5" start="1"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 93 -->
     <ScalarVariable name="trunnion_height" valueReference="222" description="Height of the gun trunnion above the ground (not in the paper, see the model documentation)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0" max="6" start="1.9"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 94 -->
     <ScalarVariable name="internal_step" valueReference="223" description="Fixed internal integration step (paper: 1 ms)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.000001" max="0.001" start="0.001"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 95 -->
     <ScalarVariable name="ride.roll_centre_height_front" valueReference="224" description="Height of the front roll centre (not in the paper: a beam axle's lateral link near hub height)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0" max="0.9" start="0.45"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 96 -->
     <ScalarVariable name="ride.roll_centre_height_rear" valueReference="225" description="Height of the rear roll centre (not in the paper: a beam axle's lateral link near hub height)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0" max="0.9" start="0.45"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 97 -->
     <ScalarVariable name="ride.anti_roll_front" valueReference="226" description="Anti-roll bar stiffness of the front axle (not in the paper: 4.1 deg/g suspension roll, 70 % of the load transfer at the front)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0" max="100000000" start="250000"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 98 -->
     <ScalarVariable name="ride.anti_roll_rear" valueReference="227" description="Anti-roll bar stiffness of the rear axle (not in the paper: none, see the model documentation)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" min="0" max="100000000" start="0"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 99 -->
     <ScalarVariable name="handling.drag_coefficient" valueReference="228" description="Aerodynamic drag coefficient C_d (eq. 15)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0" max="5" start="0.29"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 100 -->
     <ScalarVariable name="handling.frontal_area" valueReference="229" description="Frontal area A (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Area" unit="m2" min="0" max="50" start="5"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 101 -->
     <ScalarVariable name="handling.air_density" valueReference="230" description="Air density rho (ISA sea level)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Density" unit="kg/m3" min="0" max="5" start="1.225"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 102 -->
     <ScalarVariable name="handling.rolling_resistance_coefficient" valueReference="231" description="Rolling-resistance coefficient C_r (eq. 15)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0" max="0.5" start="0.01"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 103 -->
     <ScalarVariable name="handling.wheel_viscous_friction" valueReference="232" description="Viscous friction of each wheel bearing (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0" max="1000" start="0.5"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 104 -->
     <ScalarVariable name="tyre.rated_load" valueReference="233" description="Rated load of the vehicle's tyre: the load-scaling reference (not in the paper: the front wheels' static load)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="100" max="1000000" start="14500"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 105 -->
     <ScalarVariable name="tyre.cornering_stiffness_scale" valueReference="234" description="Scale on the cornering stiffness (lambda_Ky: 0.15 per degree at the rated load, Gillespie's radial tyre)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="20" start="0.476"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 106 -->
     <ScalarVariable name="tyre.trail_scale" valueReference="235" description="Scale on the pneumatic trail (tyre size: 0.47 m against the passenger-car tyre's 0.31 m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="20" start="1.5"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 107 -->
     <ScalarVariable name="tyre.lateral_friction_scale" valueReference="320" description="Peak lateral friction scale of the tyre (lambda_muy; 1 = the 1987 set's, the paper vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 108 -->
     <ScalarVariable name="tyre.longitudinal_friction_scale" valueReference="321" description="Peak longitudinal friction scale of the tyre (lambda_mux; 1 = the 1987 set's, the paper vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 109 -->
     <ScalarVariable name="tyre.longitudinal_stiffness_scale" valueReference="322" description="Scale on the longitudinal slip stiffness (lambda_Kx; 1 = the 1987 set's, the paper vehicle)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="20" start="1"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 110 -->
     <ScalarVariable name="tyre.lateral_relaxation_length" valueReference="323" description="Lateral tyre relaxation length at the rated load, load-dependent as the cornering stiffness (0 = none, the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0" max="5" start="0"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 111 -->
     <ScalarVariable name="tyre.longitudinal_relaxation_length" valueReference="324" description="Longitudinal tyre relaxation length at the rated load, load-dependent as the slip stiffness (0 = none, the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0" max="5" start="0"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 112 -->
     <ScalarVariable name="kingpin.caster_angle" valueReference="236" description="Caster angle of the front steering axes (not in the paper: 4 deg, a beam front axle)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0.06981317007977318"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 113 -->
     <ScalarVariable name="kingpin.inclination" valueReference="237" description="Kingpin inclination of the front steering axes (not in the paper: 8 deg, a beam front axle)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0.13962634015954636"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 114 -->
     <ScalarVariable name="kingpin.offset" valueReference="238" description="Kingpin offset at the ground, scrub radius (not in the paper: 0.05 m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="-0.3" max="0.3" start="0.05"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 115 -->
     <ScalarVariable name="gun.turret_inertia" valueReference="239" description="Turret yaw inertia about its own axis (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="1" max="4000" start="1200"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 116 -->
     <ScalarVariable name="gun.turret_max_rate" valueReference="240" description="Turret traverse rate limit (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="AngularVelocity" unit="rad/s" displayUnit="deg/s" min="0.001" max="10" start="0.6981317007977318"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 117 -->
     <ScalarVariable name="gun.turret_max_torque" valueReference="241" description="Turret traverse drive torque limit (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="1" max="1000000" start="6000"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 118 -->
     <ScalarVariable name="gun.turret_position_gain" valueReference="242" description="Position-loop gain of the traverse servo" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Frequency" unit="1/s" min="0.001" max="1000" start="5"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 119 -->
     <ScalarVariable name="gun.turret_rate_gain" valueReference="243" description="Rate-loop gain of the traverse servo" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Frequency" unit="1/s" min="0.001" max="10000" start="40"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 120 -->
+    <ScalarVariable name="gun.barrel_length" valueReference="340" description="Distance from the trunnion to the muzzle along the barrel (not in the paper: the 75 mm KwK 42's L/70 barrel, 70 x 75 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" min="0" max="12" start="5.25"/>
+    </ScalarVariable>
+    <!-- index 121 -->
     <ScalarVariable name="powertrain.max_drive_torque" valueReference="244" description="Maximum total drive torque at the front wheels (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0" max="1000000" start="8000"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 122 -->
     <ScalarVariable name="powertrain.max_power" valueReference="245" description="Maximum power at the wheels (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Power" unit="W" min="1" max="100000000" start="150000"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 123 -->
     <ScalarVariable name="powertrain.speed_gain" valueReference="246" description="Proportional gain of the optional speed governor (0: throttle held, the paper's 'no driver input')" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorquePerVelocity" unit="N.m/(m/s)" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 124 -->
     <ScalarVariable name="powertrain.speed_integral_gain" valueReference="247" description="Integral gain of the optional speed governor (0: throttle held)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TorquePerLength" unit="N.m/m" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 125 -->
     <ScalarVariable name="steering.steering_wheel_inertia" valueReference="248" description="Steering-wheel moment of inertia, kg m^2 (T3, first I_sc). In the dynamics in hands-off mode (steering.hands_off = 1); with the wheel angle held it is the driver's." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="0.0001" max="10" start="0.035"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 126 -->
     <ScalarVariable name="steering.steering_wheel_damping" valueReference="249" description="Steering-wheel viscous damping, N m s/rad (T3, first B_sc). In the dynamics in hands-off mode." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0" max="100" start="0.36"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 127 -->
     <ScalarVariable name="steering.column_inertia" valueReference="250" description="Steering-column moment of inertia I_sc, kg m^2 (T3, second I_sc)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="0.0001" max="10" start="0.055"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 128 -->
     <ScalarVariable name="steering.column_damping" valueReference="251" description="Steering-column viscous damping B_sc, N m s/rad (T3, second B_sc)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0" max="100" start="0.26"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 129 -->
     <ScalarVariable name="steering.column_stiffness" valueReference="252" description="Steering-column rotational stiffness K_sc between wheel and column, N m/rad (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" min="10" max="10000000" start="42000"/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 130 -->
     <ScalarVariable name="steering.torsion_bar_stiffness" valueReference="253" description="Torsion-bar rotational stiffness K_tr of the rotary valve, N m/rad (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" min="10" max="10000000" start="35000"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 131 -->
     <ScalarVariable name="steering.pump_flow" valueReference="254" description="Pump flow rate Q_s, m^3/s (T3). Zero disables the assist." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="VolumeFlowRate" unit="m3/s" min="0" max="0.01" start="0.0002"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 132 -->
     <ScalarVariable name="steering.piston_area" valueReference="255" description="Piston area A_p, m^2 (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Area" unit="m2" min="0.00001" max="0.1" start="0.005"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 133 -->
     <ScalarVariable name="steering.cylinder_length" valueReference="256" description="Cylinder length L, m (T3); each chamber is A_p (L/2 +- kappa y_L) long." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.125" max="2" start="0.15"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 134 -->
     <ScalarVariable name="steering.fluid_density" valueReference="257" description="Fluid density rho, kg/m^3 (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Density" unit="kg/m3" min="100" max="2000" start="825"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 135 -->
     <ScalarVariable name="steering.supply_volume" valueReference="258" description="Fluid volume on the supply side V_s, m^3 (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Volume" unit="m3" min="0.0000001" max="0.01" start="0.000082"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 136 -->
     <ScalarVariable name="steering.bulk_modulus" valueReference="259" description="Effective fluid bulk modulus beta_f, Pa (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="10000000" max="10000000000" start="750000000"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 137 -->
     <ScalarVariable name="steering.linkage_friction" valueReference="260" description="Coulomb friction of the steering linkage C_SL, N (T3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" min="0" max="10000" start="0.5"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 138 -->
     <ScalarVariable name="steering.linkage_stiffness" valueReference="261" description="Steering-linkage rotational stiffness K_SL between the linkage and each road wheel, N m/rad (T3). Eq. 34-35 are written per wheel (I_fi,j), so the one road-wheel coordinate of both wheels sees 2 K_SL." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalStiffness" unit="N.m/rad" min="10" max="100000000" start="15500"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 139 -->
     <ScalarVariable name="steering.valve_nominal_area" valueReference="262" description="Metering-orifice area of the centred valve A_1 = A_2 = A_0, m^2 (T3: 2.5 mm^2)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Area" unit="m2" min="0.00000003" max="0.001" start="0.0000025"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 140 -->
     <ScalarVariable name="steering.sector_gear_ratio" valueReference="263" description="Sector-gear ratio eta_sg (-), torque ratio of the sector stage (CP: 0.5)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.01" max="10" start="0.5"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 141 -->
     <ScalarVariable name="steering.forward_efficiency" valueReference="264" description="Forward (gear drives linkage) efficiency eta_f (-) (CP: 0.985)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.3" max="1" start="0.985"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 142 -->
     <ScalarVariable name="steering.backward_efficiency" valueReference="265" description="Backward (linkage drives gear) efficiency eta_B (-) (CP: 0.985)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.3" max="1" start="0.985"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 143 -->
     <ScalarVariable name="steering.universal_joint_angle" valueReference="266" description="Universal-joint angle phi, rad (CP: 20 deg)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="0" max="1" start="0.3490658503988659"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 144 -->
     <ScalarVariable name="steering.steering_arm" valueReference="267" description="Steering arm l = linkage ratio N_M, m/rad: linkage travel per road-wheel radian (CP: steering arm 0.2 m)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.01" max="0.24" start="0.2"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 145 -->
     <ScalarVariable name="steering.discharge_coefficient" valueReference="268" description="Orifice discharge coefficient C_do (-) (CP: 0.6)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.01" max="1" start="0.6"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 146 -->
     <ScalarVariable name="steering.worm_gear_ratio" valueReference="269" description="Worm-stage ratio N_w (-) (choice: 47). The total gear torque ratio is G = N_w eta_sg = 23.5; with R_PA = N_M the overall ratio is 22.1:1." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="1" max="500" start="47"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 147 -->
     <ScalarVariable name="steering.pitman_arm_radius" valueReference="270" description="Pitman-arm radius R_PA, m (choice: 0.2 m; +-35 deg arm swing at lock)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.01" max="2" start="0.2"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 148 -->
     <ScalarVariable name="steering.cylinder_lever_ratio" valueReference="271" description="Cylinder lever ratio kappa (-): piston travel per linkage travel, the cylinder acting on the Pitman arm at kappa R_PA = 0.1 m (choice: 0.5, so that the lock travel fits the 0.15 m cylinder)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Dimensionless" unit="1" min="0.01" max="0.6" start="0.5"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 149 -->
     <ScalarVariable name="steering.linkage_mass" valueReference="272" description="Steering-linkage mass M_L (drag link, Pitman arm, piston), kg (choice: 20)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="0.1" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 150 -->
     <ScalarVariable name="steering.linkage_damping" valueReference="273" description="Steering-linkage viscous damping B_L (cylinder seals, joints), N s/m (choice: 1e4; the linearised model is stable for about 5e3..1.5e4)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalDamping" unit="N.s/m" min="0" max="10000000" start="10000"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 151 -->
     <ScalarVariable name="steering.column_friction" valueReference="274" description="Coulomb friction of the column / universal joint F_C, N m (choice: 0.3)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0" max="100" start="0.3"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 152 -->
     <ScalarVariable name="steering.road_wheel_inertia" valueReference="275" description="Steer inertia of both front road wheels about their kingpins, kg m^2 (choice: 10, two 50 kg wheels of 0.47 m radius with hubs)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Inertia" unit="kg.m2" min="0.01" max="1000" start="10"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 153 -->
     <ScalarVariable name="steering.road_wheel_damping" valueReference="276" description="Steer damping of both road wheels B_fw (bushings), N m s/rad (choice: 250)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="RotationalDamping" unit="N.m.s/rad" min="0" max="1000000" start="250"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 154 -->
     <ScalarVariable name="steering.road_wheel_friction" valueReference="277" description="Kingpin Coulomb friction of both road wheels C_fw, N m (choice: 40)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Torque" unit="N.m" min="0" max="10000" start="40"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 155 -->
     <ScalarVariable name="steering.relief_pressure" valueReference="278" description="Pump relief-valve cracking pressure above P_o, Pa (choice: 100 bar)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Pressure" unit="Pa" min="100000" max="100000000" start="10000000"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 156 -->
     <ScalarVariable name="steering.lock_angle" valueReference="279" description="Road-wheel full lock delta_lock, rad (choice: 35 deg). The gear stop is at y_L = N_M delta_lock." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="0.001" max="0.74" start="0.6108652381980153"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 157 -->
     <ScalarVariable name="steering.hands_off" valueReference="280" description="Steering input mode: 0 = the driver holds the steering-wheel angle (input steering_wheel_angle), 1 = hands-off: the steering wheel is free and the driver's hand torque (input steering_wheel_torque) acts on it" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 158 -->
     <ScalarVariable name="steering.max_substep" valueReference="281" description="Largest internal integration step of the steering, s (choice: 2.5e-4, i.e. four ROS2 steps per 1 ms vehicle step, for the 1 % step-response convergence with the two wheels' K_SL in parallel; 5e-4 halves the steering's cost and moves the paper's cases by at most 1e-2 of each signal's peak, 1e-3 by at most 5e-2, most in the slip ratio of a wheel landing after lift-off)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.000001" max="0.002" start="0.00025"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 159 -->
     <ScalarVariable name="limits.bump_travel" valueReference="282" description="Wheel travel from the static position to the bump stop (not in the paper: half the free stroke of a HMMWV-class shock, see the model documentation)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.01" max="1" start="0.096"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 160 -->
     <ScalarVariable name="limits.rebound_travel" valueReference="283" description="Wheel travel from the static position to the rebound stop (not in the paper: half the free stroke of a HMMWV-class shock)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.01" max="1" start="0.096"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 161 -->
     <ScalarVariable name="limits.stop_stiffness" valueReference="284" description="Stiffness of the bump and rebound stops at the wheel (not in the paper: secant of the ADAMS/Car elastomer stop at the wheel)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" min="1000" max="1000000000" start="500000"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 162 -->
     <ScalarVariable name="limits.tyre_damping" valueReference="285" description="Vertical damping of each tyre (not in the paper: a 37x12.5R16.5 tyre)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalDamping" unit="N.s/m" min="0" max="100000" start="3480"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 163 -->
     <ScalarVariable name="limits.tyre_section_height" valueReference="286" description="Tyre section height, the deflection at which the rim reaches the road (not in the paper: 37x12.5R16.5, 0.470 m free radius on a 0.210 m rim)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" min="0.02" max="1" start="0.26"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 164 -->
     <ScalarVariable name="limits.rim_stiffness" valueReference="287" description="Stiffness of the rim on the road once the tyre is deflected by its section height (not in the paper)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" min="10000" max="1000000000" start="2000000"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 165 -->
     <ScalarVariable name="scheduled_shot_enabled" valueReference="400" description="The FMU fires one shot by itself at scheduled_shot_time (the paper's firing case for a tool that only presses simulate), unless this is false or the importer sets fire_trigger at any time: then the trigger is the importer's alone" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 166 -->
     <ScalarVariable name="scheduled_shot_time" valueReference="401" description="Simulation time of the FMU's own shot (scheduled_shot_enabled); paper: 1.5 s" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0" max="1000000" start="1.5"/>
     </ScalarVariable>
@@ -849,40 +889,49 @@
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
       <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies="6 68 69 70 76 77 95 96 98 99 100 101 102"/>
-      <Unknown index="16" dependencies="61"/>
+      <Unknown index="15" dependencies="6 77 78 79 85 86 104 105 107 108 109 110 111"/>
+      <Unknown index="16" dependencies="70"/>
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies="6"/>
       <Unknown index="21" dependencies="4"/>
       <Unknown index="22" dependencies=""/>
-      <Unknown index="23" dependencies="69 70 76 77"/>
-      <Unknown index="24" dependencies="69 70 76 77"/>
-      <Unknown index="25" dependencies="69 70 76 77"/>
-      <Unknown index="26" dependencies="69 70 76 77"/>
-      <Unknown index="27" dependencies="69 70 76 77"/>
+      <Unknown index="23" dependencies="78 79 85 86"/>
+      <Unknown index="24" dependencies="78 79 85 86"/>
+      <Unknown index="25" dependencies="78 79 85 86"/>
+      <Unknown index="26" dependencies="78 79 85 86"/>
+      <Unknown index="27" dependencies="78 79 85 86"/>
       <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies="6 61 68 69 70 76 77 90 91 92 93 95 96 98 99 100 101 102"/>
+      <Unknown index="29" dependencies="6 70 77 78 79 85 86 99 100 101 102 104 105 107 108 109 110 111"/>
       <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies="61 69 70 75 90 91 92 93 94"/>
+      <Unknown index="31" dependencies="70 78 79 84 99 100 101 102 103"/>
       <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies="61 75"/>
-      <Unknown index="34" dependencies="61 75"/>
-      <Unknown index="35" dependencies="61 75"/>
-      <Unknown index="36" dependencies="61 75"/>
-      <Unknown index="37" dependencies="6 61"/>
-      <Unknown index="38" dependencies="6 61"/>
+      <Unknown index="33" dependencies="70 84"/>
+      <Unknown index="34" dependencies="70 84"/>
+      <Unknown index="35" dependencies="70 84"/>
+      <Unknown index="36" dependencies="70 84"/>
+      <Unknown index="37" dependencies="6 70"/>
+      <Unknown index="38" dependencies="6 70"/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies="6 61"/>
-      <Unknown index="42" dependencies="6 61"/>
+      <Unknown index="41" dependencies="6 70"/>
+      <Unknown index="42" dependencies="6 70"/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
@@ -890,7 +939,7 @@
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="69 70 76 77"/>
+      <Unknown index="50" dependencies="78 79 85 86"/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
@@ -900,7 +949,16 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies="69 70 76 77 78"/>
+      <Unknown index="60" dependencies="78 79 85 86 87"/>
+      <Unknown index="61" dependencies="4"/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies="4 91 120"/>
+      <Unknown index="68" dependencies="4 120"/>
+      <Unknown index="69" dependencies="93"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

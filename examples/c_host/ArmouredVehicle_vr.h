@@ -71,6 +71,15 @@
 #define VR_WHEEL_LIFT_RR 145u /* output Real, m: Height above the road of the contact point of the tyre, rear right (0 on the ground) */
 #define VR_TWO_WHEEL_LIFT 146u /* output Boolean: True while both wheels of one side are at least 50.8 mm off the road (NHTSA's two-wheel lift) */
 #define VR_STABILITY_MARGIN 147u /* output Real, m: Stability margin: the smallest gravity lever of the whole vehicle about the lines of its left, right, front and rear contact points (the vehicle tips over where it crosses zero moving out) */
+#define VR_GUN_AZIMUTH 160u /* output Real, rad: Earth-frame azimuth of the gun barrel from the X axis (the hull's initial heading), positive to the left; continuous (yaw + turret angle on a level hull, not wrapped) */
+#define VR_GUN_ELEVATION 161u /* output Real, rad: Earth-frame elevation of the gun barrel above the horizontal, positive up (the barrel is level in the hull: the hull's roll and pitch tilt it) */
+#define VR_GUN_AZIMUTH_RATE 162u /* output Real, rad/s: Rate of the barrel's earth-frame azimuth, from the hull's yaw, roll and pitch rates and the turret rate */
+#define VR_GUN_ELEVATION_RATE 163u /* output Real, rad/s: Rate of the barrel's earth-frame elevation, from the hull's yaw, roll and pitch rates and the turret rate */
+#define VR_AIM_ERROR_AZIMUTH 164u /* output Real, rad: Aim error in azimuth: barrel azimuth less that of the commanded line of fire (the commanded turret bearing laid from the hull's initial heading), wrapped to (-pi, pi], positive to the left */
+#define VR_AIM_ERROR_ELEVATION 165u /* output Real, rad: Aim error in elevation: barrel elevation less that of the commanded line of fire (level), positive up */
+#define VR_MUZZLE_X 166u /* output Real, m: Earth-frame position X of the muzzle */
+#define VR_MUZZLE_Y 167u /* output Real, m: Earth-frame position Y of the muzzle */
+#define VR_MUZZLE_Z 168u /* output Real, m: Height of the muzzle above the road plane (earth Z, up) */
 #define VR_INITIAL_SPEED 200u /* parameter Real, m/s: Initial forward speed; the throttle is held at its cruise torque, the set speed of the optional governor (paper: 40 or 60 km/h) */
 #define VR_AMMUNITION 201u /* parameter Integer: Ammunition: 1 = 57 mm S-60, 2 = 75 mm KwK 42 (Table 2), 3 = custom (the custom_* parameters) */
 #define VR_AMMUNITION_NUMBER 300u /* parameter Integer: The round as an Integer, for importers that ignore Enumeration parameters (libcosim, ecos): 0 = as ammunition says, 1 = 57 mm S-60, 2 = 75 mm KwK 42, 3 = custom; other than 0 it overrides ammunition */
@@ -121,6 +130,7 @@
 #define VR_GUN_TURRET_MAX_TORQUE 241u /* parameter Real, N.m: Turret traverse drive torque limit (not in the paper) */
 #define VR_GUN_TURRET_POSITION_GAIN 242u /* parameter Real, 1/s: Position-loop gain of the traverse servo */
 #define VR_GUN_TURRET_RATE_GAIN 243u /* parameter Real, 1/s: Rate-loop gain of the traverse servo */
+#define VR_GUN_BARREL_LENGTH 340u /* parameter Real, m: Distance from the trunnion to the muzzle along the barrel (not in the paper: the 75 mm KwK 42's L/70 barrel, 70 x 75 mm) */
 #define VR_POWERTRAIN_MAX_DRIVE_TORQUE 244u /* parameter Real, N.m: Maximum total drive torque at the front wheels (not in the paper) */
 #define VR_POWERTRAIN_MAX_POWER 245u /* parameter Real, W: Maximum power at the wheels (not in the paper) */
 #define VR_POWERTRAIN_SPEED_GAIN 246u /* parameter Real, N.m/(m/s): Proportional gain of the optional speed governor (0: throttle held, the paper's 'no driver input') */

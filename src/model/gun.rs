@@ -85,6 +85,10 @@ param_struct! {
         /// Height of the trunnion above the ground, m. Not in the paper: 1.9 m.
         trunnion_height_m: Metre = 1.9, Between(0.0, 6.0),
             "Height of the gun trunnion above the ground (not in the paper, see the model documentation)";
+        /// Distance from the trunnion to the muzzle along the barrel, m. Not
+        /// in the paper: 5.25 m, the 75 mm KwK 42's L/70 barrel (70 calibres).
+        barrel_length_m: Metre = 5.25, Between(0.0, 12.0),
+            "Distance from the trunnion to the muzzle along the barrel (not in the paper: the 75 mm KwK 42's L/70 barrel, 70 x 75 mm)";
         /// Turret yaw inertia about its own axis, kg m^2. Not in the paper: 1 200.
         turret_inertia_kg_m2: KilogramMetreSquared = 1200.0, Between(1.0, 4000.0),
             "Turret yaw inertia about its own axis (not in the paper)";

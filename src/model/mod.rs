@@ -17,6 +17,8 @@
 //! * [`steering`]   eqs. 24-35 2-DOF Pitman arm hydraulic power steering
 //! * [`kingpin`]              caster and kingpin moments on the road wheels
 //! * [`gun`]        eqs. 36-38 1-DOF turret and recoil
+//! * [`aim`]                   where the gun points: earth-frame azimuth and
+//!   elevation, their rates, aim error, muzzle position
 //! * [`powertrain`]            front-wheel drive speed hold, brakes
 //! * [`rollover`]              travel stops, tyre bottoming, axle roll, tip-over statics
 //! * [`vehicle`]               the assembly: the derivative in the paper's
@@ -29,6 +31,7 @@
 //! the same way in `vehicle/inputs.rs` and `vehicle/outputs.rs`, and
 //! [`signals`] gathers their specs for the FMI layer.
 
+pub mod aim;
 pub mod fastmath;
 pub mod gun;
 pub mod handling;

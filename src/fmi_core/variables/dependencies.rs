@@ -16,6 +16,13 @@ pub static INITIAL_DEPENDENCIES: &[(&str, &[&str])] = &[
     ("longitudinal_speed", &["initial_speed"]),
     ("road_wheel_angle", &["afs_road_wheel_angle"]),
     ("turret_angle", &["turret_bearing"]),
+    // The gun laid on the bearing, the hull level at rest: the barrel's
+    // azimuth is the bearing and the aim error zero; the muzzle at the
+    // barrel's end, the trunnion's height (h + (h_t - h) rounds to h_t).
+    ("gun_azimuth", &["turret_bearing"]),
+    ("muzzle_x", &["turret_bearing", "trunnion_offset", "gun.barrel_length"]),
+    ("muzzle_y", &["turret_bearing", "gun.barrel_length"]),
+    ("muzzle_z", &["trunnion_height"]),
     ("normal_load_fl", LOADS_DEPEND_ON),
     ("normal_load_fr", LOADS_DEPEND_ON),
     ("normal_load_rl", LOADS_DEPEND_ON),

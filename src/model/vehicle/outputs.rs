@@ -13,6 +13,7 @@
 use super::derivative::{Forces, StepInputs};
 use super::evaluation as kernels;
 use super::{idx, RunningSummary, State, Vehicle, NO_TIP_OVER_S};
+use crate::model::aim::{self, GunAim, HullPose};
 use crate::model::handling::YawMoments;
 use crate::model::params::Unit;
 use crate::model::rollover;
@@ -58,7 +59,8 @@ pub(super) struct At<'a> {
 /// `Real`/`Instant`/`Flag`/`Count` name: Unit = |at| value, "description";
 /// `Wheels` name: Unit = ..., [spec names FL FR RL RR], "before", "after"
 /// (one spec per wheel, the wheel named between the two parts);
-/// `Summary` and `Plain`/`AnyFlag` for the fields without a spec of their
+/// `Summary` a struct field with one spec per member (the running summary,
+/// the gun's aim); `Plain`/`AnyFlag` for the fields without a spec of their
 /// own.
 macro_rules! outputs {
     (@emit [$($fields:tt)*] [$($specs:tt)*] [$($names:ident)*] [$($ifield:ident $ic:tt)*]) => {
@@ -266,6 +268,54 @@ outputs! {
         Real lift_off_duration_s: Second,
             "Total time with any wheel off the ground since the start (internal steps ending lifted)";
     }
+    // Where the gun points (aim.rs; docs/model.md, "Gun aim").
+    Summary aim: GunAim = gun_aim_at, "Where the gun points: earth-frame barrel angles, their rates, the aim error and the muzzle" {
+        Real azimuth_rad: Radian,
+            "Earth-frame azimuth of the gun barrel from the X axis (the hull's initial heading), positive to the left; continuous (yaw + turret angle on a level hull, not wrapped)";
+        Real elevation_rad: Radian,
+            "Earth-frame elevation of the gun barrel above the horizontal, positive up (the barrel is level in the hull: the hull's roll and pitch tilt it)";
+        Real azimuth_rate_rad_s: RadianPerSecond,
+            "Rate of the barrel's earth-frame azimuth, from the hull's yaw, roll and pitch rates and the turret rate";
+        Real elevation_rate_rad_s: RadianPerSecond,
+            "Rate of the barrel's earth-frame elevation, from the hull's yaw, roll and pitch rates and the turret rate";
+        Real aim_error_azimuth_rad: Radian,
+            "Aim error in azimuth: barrel azimuth less that of the commanded line of fire (the commanded turret bearing laid from the hull's initial heading), wrapped to (-pi, pi], positive to the left";
+        Real aim_error_elevation_rad: Radian,
+            "Aim error in elevation: barrel elevation less that of the commanded line of fire (level), positive up";
+        Real muzzle_x_m: Metre, "Earth-frame position X of the muzzle";
+        Real muzzle_y_m: Metre, "Earth-frame position Y of the muzzle";
+        Real muzzle_z_m: Metre, "Height of the muzzle above the road plane (earth Z, up)";
+    }
+}
+
+/// The gun's aim at the state (aim.rs): the hull's attitude and rates, the
+/// turret's, and the commanded bearing of the last step.
+fn gun_aim_at(a: &At) -> GunAim {
+    let (x, p) = (a.x, &a.v.params);
+    let h = p.ride.cg_height_m;
+    let pose = HullPose {
+        yaw_rad: x[idx::YAW],
+        roll_rad: x[idx::ROLL],
+        pitch_rad: x[idx::PITCH],
+        yaw_rate_rad_s: x[idx::YAW_RATE],
+        roll_rate_rad_s: x[idx::ROLL_RATE],
+        pitch_rate_rad_s: x[idx::PITCH_RATE],
+        turret_rad: x[idx::TURRET],
+        turret_rate_rad_s: x[idx::TURRET_RATE],
+        cg_earth_m: aim::sprung_cg_earth_m(
+            x[idx::X],
+            x[idx::Y],
+            x[idx::YAW],
+            x[idx::ROLL],
+            x[idx::PITCH],
+            x[idx::HEAVE],
+            h,
+            a.v.derived.ride.roll_arm_m,
+        ),
+    };
+    let bearing = a.v.last_inputs.turret_bearing_rad;
+    let bearing = if bearing.is_finite() { bearing } else { 0.0 };
+    aim::gun_aim(&p.gun, h, &pose, bearing)
 }
 
 impl Vehicle {
