@@ -77,6 +77,12 @@ pub struct CaseResult {
     pub peak_roll_rad: f64,
     /// Forward speed at the end, m/s.
     pub final_speed_m_s: f64,
+    /// Largest |aim error| in azimuth and in elevation, rad (model::aim).
+    pub peak_aim_error_azimuth_rad: f64,
+    pub peak_aim_error_elevation_rad: f64,
+    /// The aim errors (azimuth, elevation) one functional cycle after the
+    /// shot, when a burst's next round would leave, rad.
+    pub aim_error_at_next_round_rad: (f64, f64),
 }
 
 /// Runs a case with the default parameters otherwise; the trigger is held
@@ -96,6 +102,8 @@ pub fn run_case(case: &FiringCase, base: &VehicleParams) -> Result<CaseResult, S
     };
     let n = (DURATION_S / SAMPLE_STEP_S).round() as usize;
     let fire_step = (FIRE_TIME_S / SAMPLE_STEP_S).round() as usize;
+    let next_round_step =
+        ((FIRE_TIME_S + case.ammunition.cycle_time_s) / SAMPLE_STEP_S).round() as usize;
     for k in 0..n {
         u.fire_trigger = k == fire_step;
         v.advance_to((k + 1) as f64 * SAMPLE_STEP_S, &u)
@@ -108,6 +116,17 @@ pub fn run_case(case: &FiringCase, base: &VehicleParams) -> Result<CaseResult, S
             .peak_lateral_acceleration_m_s2
             .max(o.lateral_acceleration_m_s2.abs());
         r.peak_roll_rad = r.peak_roll_rad.max(o.roll_angle_rad.abs());
+        r.peak_aim_error_azimuth_rad = r
+            .peak_aim_error_azimuth_rad
+            .max(o.aim.aim_error_azimuth_rad.abs());
+        r.peak_aim_error_elevation_rad = r
+            .peak_aim_error_elevation_rad
+            .max(o.aim.aim_error_elevation_rad.abs());
+        // The state after step k is at (k + 1) sample steps.
+        if k + 1 == next_round_step {
+            r.aim_error_at_next_round_rad =
+                (o.aim.aim_error_azimuth_rad, o.aim.aim_error_elevation_rad);
+        }
         for (fz, lifted) in o.normal_load_n.iter().zip(o.wheel_lift_off) {
             r.min_normal_load_n = r.min_normal_load_n.min(*fz);
             r.wheel_lifted |= lifted;

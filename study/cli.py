@@ -53,8 +53,9 @@ deg, rates in deg/s, speeds in km/h, forces in kN):
   trajectory_<speed>kmh.png, zoom_<speed>kmh_<condition>.png,
   gun_aim_<speed>kmh.png, wheel_lift_<speed>kmh.png, wheel_loads_<case>.png
                         X-Y path; the first second after the shots; turret
-                        angle and aim over the ground; when each wheel is off
-                        the ground; tyre loads with lift-off shaded
+                        angle and aim error (azimuth, elevation); when each
+                        wheel is off the ground; tyre loads with lift-off
+                        shaded
   series/<case>_<condition>.csv
                         the time series (1 sample per step), units in the header
 

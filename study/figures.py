@@ -12,7 +12,7 @@ deg/s, km/h, kN).
   hull, -F sin(turret angle) (eq. 16), with the paper's Fig. 13 peaks;
 - the X-Y trajectory, a zoom on the first second after the shots (every
   recoil pulse of a burst shaded), the gun's aim (turret angle on the hull
-  and the aim over the ground), the wheel lift (when each wheel is off the
+  and the aim error in azimuth and elevation), the wheel lift (when each wheel is off the
   ground) per speed; the wheel loads per case.
 
 A case that ended early ends in an X.
@@ -319,28 +319,32 @@ def _zoom(rs, conds, shots, labels, speed, variables, save, plt):
 
 def _gun_aim(rs, conds, labels, speed, panels, save):
     """Where the gun points: the turret angle on the hull (against the
-    commanded bearing) and the aim over the ground, yaw angle + turret angle,
-    from the initial path: the shot's yaw carries the aim off the target."""
-    fig, axes = panels(2, 3.6)
+    commanded bearing), and the FMU's aim error in azimuth and in elevation
+    against the commanded line of fire (the bearing laid from the initial
+    heading, level: docs/model.md, "Gun aim"): the shot's yaw carries the
+    barrel off the line in azimuth, the hull's roll and pitch tilt it."""
+    fig, axes = panels(3, 3.2)
     for j, cond in enumerate(conds):
-        top, bottom = axes[0][j], axes[1][j]
+        top, middle, bottom = axes[0][j], axes[1][j], axes[2][j]
         for i, r in enumerate(x for x in rs if x.condition == cond):
             st = _style(r.scenario, i)
             t = r.series["time"]
             turret = np.degrees(np.asarray(r.series["turret_angle"]))
-            aim = turret + np.degrees(np.asarray(r.series["yaw_angle"]))
             top.plot(t, turret, label=_label(r, labels), linewidth=1.2, **st)
-            bottom.plot(t, aim, linewidth=1.2, **st)
-            _mark_end(bottom, r, t, aim, st)
-            for ax in (top, bottom):
-                ax.axhline(r.scenario.bearing_deg, color=st["color"], linewidth=0.6, linestyle=(0, (1, 3)))
+            top.axhline(r.scenario.bearing_deg, color=st["color"], linewidth=0.6, linestyle=(0, (1, 3)))
+            for ax, name in ((middle, "aim_error_azimuth"), (bottom, "aim_error_elevation")):
+                err = np.degrees(np.asarray(r.series[name]))
+                ax.plot(t, err, linewidth=1.2, **st)
+                _mark_end(ax, r, t, err, st)
         top.set_title(CONDITIONS[cond])
         bottom.set_xlabel("time t [s]")
-        for ax in (top, bottom):
+        for ax in (top, middle, bottom):
             ax.grid(True, alpha=0.3)
     axes[0][0].set_ylabel("turret angle on the hull [deg]")
-    axes[1][0].set_ylabel("aim over the ground [deg]\n(yaw + turret angle)")
-    fig.suptitle(f"Gun aim, {speed:g} km/h (dotted: the commanded bearing, + left; X: ended early)", fontsize=10)
+    axes[1][0].set_ylabel("aim error, azimuth [deg]\n(+ left of the line)")
+    axes[2][0].set_ylabel("aim error, elevation [deg]\n(+ above the line)")
+    fig.suptitle(f"Gun aim, {speed:g} km/h (top, dotted: the commanded bearing; error against the commanded "
+                 f"line of fire, laid from the initial heading, level; X: ended early)", fontsize=10)
     _tight(fig, _figure_legend(fig, axes[0][0]), fig.get_figheight())
     save(fig, f"gun_aim_{speed:g}kmh.png")
 

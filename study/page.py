@@ -48,7 +48,7 @@ CAPTIONS = (
     ("sideslip_angle_", "sideslip angle, deg"), ("roll_angle_", "roll angle, deg"),
     ("road_wheel_angle_", "front road-wheel angle, deg"),
     ("recoil_force_", "lateral component of the recoil force, kN"), ("trajectory_", "X-Y trajectory, m"),
-    ("zoom_", "the first second after the shots"), ("gun_aim_", "gun aim: turret angle and aim over the ground, deg"),
+    ("zoom_", "the first second after the shots"), ("gun_aim_", "gun aim: turret angle and aim error in azimuth and elevation, deg"),
     ("wheel_lift_", "when each wheel is off the ground"), ("wheel_loads_", "tyre normal loads, kN"),
 )
 
