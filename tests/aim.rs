@@ -10,6 +10,9 @@ use armoured_vehicle::model::vehicle::{idx, SERIAL_STATE_LEN};
 use armoured_vehicle::model::{Inputs, Outputs, Vehicle, VehicleParams};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI};
 
+mod fmi_common;
+use fmi_common::{fmi2OK, vr, Fmu};
+
 type M3 = [[f64; 3]; 3];
 
 fn rx(a: f64) -> M3 {
@@ -481,4 +484,38 @@ fn the_azimuth_is_continuous_through_the_turrets_wrap_around() {
         1.0,
     );
     assert_eq!(o.aim.azimuth_rad, 21.0);
+}
+
+#[test]
+fn the_fmus_aim_outputs_are_the_rotation_of_its_attitude_outputs() {
+    // The FMU's default experiment: broadside left, its own shot at 1.5 s.
+    let f = Fmu::initialized();
+    let bearing = f.real(vr("turret_bearing"));
+    assert_eq!(bearing, FRAC_PI_2);
+    assert_eq!(
+        f.real(vr("gun_azimuth")),
+        bearing,
+        "laid on the bearing at rest"
+    );
+    assert_eq!(f.real(vr("aim_error_azimuth")), 0.0);
+    let mut peak_elevation: f64 = 0.0;
+    for k in 0..2500 {
+        assert_eq!(f.step(k as f64 * 1e-3, 1e-3), fmi2OK);
+        let [yaw, roll, pitch, turret] =
+            ["yaw_angle", "roll_angle", "pitch_angle", "turret_angle"].map(|n| f.real(vr(n)));
+        let (az, el) = angles(barrel(yaw, roll, pitch, turret));
+        let azimuth = f.real(vr("gun_azimuth"));
+        let elevation = f.real(vr("gun_elevation"));
+        assert!(wrap_angle(azimuth - az).abs() <= ANGLE_TOL, "step {k}");
+        assert!((elevation - el).abs() <= ANGLE_TOL, "step {k}");
+        let err = f.real(vr("aim_error_azimuth"));
+        assert!(
+            (err - wrap_angle(az - bearing)).abs() <= ANGLE_TOL,
+            "step {k}"
+        );
+        assert_eq!(f.real(vr("aim_error_elevation")), elevation);
+        peak_elevation = peak_elevation.max(elevation);
+    }
+    // The shot rolled the hull right side down, lifting the barrel on the left.
+    assert!(peak_elevation > 0.1, "{peak_elevation}");
 }
