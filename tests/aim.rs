@@ -5,6 +5,7 @@
 //! in the hull. ISO 8855: roll + right side down, pitch + nose down, yaw and
 //! turret + left.
 
+use armoured_vehicle::model::aim::{gun_aim, BodyHeights, GunAim, HullPose};
 use armoured_vehicle::model::gun::{wrap_angle, Ammunition};
 use armoured_vehicle::model::vehicle::{idx, SERIAL_STATE_LEN};
 use armoured_vehicle::model::{Inputs, Outputs, Vehicle, VehicleParams};
@@ -518,4 +519,151 @@ fn the_fmus_aim_outputs_are_the_rotation_of_its_attitude_outputs() {
     }
     // The shot rolled the hull right side down, lifting the barrel on the left.
     assert!(peak_elevation > 0.1, "{peak_elevation}");
+}
+
+#[test]
+fn on_a_banked_and_graded_road_the_road_tilt_comes_between_heading_and_hull() {
+    let p = VehicleParams::default();
+    let body = BodyHeights {
+        cg_height_m: 1.0,
+        roll_arm_m: 0.55,
+    };
+    for (bank, grade) in [(0.2, 0.0), (0.0, 0.12), (-0.15, -0.1), (0.1, 0.25)] {
+        for (yaw, roll, pitch, turret) in [
+            (0.0, 0.0, 0.0, FRAC_PI_2),
+            (0.7, 0.1, -0.05, 0.4),
+            (-2.0, -0.3, 0.2, -2.8),
+        ] {
+            let pose = HullPose {
+                yaw_rad: yaw,
+                roll_rad: roll,
+                pitch_rad: pitch,
+                turret_rad: turret,
+                frame_x_m: 30.0,
+                frame_y_m: 2.0,
+                heave_m: 0.03,
+                road_bank_rad: bank,
+                road_grade_rad: grade,
+                ..Default::default()
+            };
+            let a = gun_aim(&p.gun, &body, &pose, turret);
+            // The road: a negative pitch by the grade, then a roll by the bank.
+            let road = mul(rz(yaw), mul(ry(-grade), rx(bank)));
+            let earth = mul(road, mul(ry(pitch), rx(roll)));
+            let u = apply(mul(earth, rz(turret)), [1.0, 0.0, 0.0]);
+            let (az, el) = angles(u);
+            assert!(
+                (a.elevation_rad - el).abs() <= ANGLE_TOL,
+                "{bank} {grade}: {} vs {el}",
+                a.elevation_rad
+            );
+            assert!(wrap_angle(a.azimuth_rad - az).abs() <= ANGLE_TOL * 4.0);
+            let cg_road = [pitch.sin(), -0.55 * roll.sin(), 1.0 + 0.03];
+            let cg_off = apply(road, cg_road);
+            let g = &p.gun;
+            let lever = apply(
+                earth,
+                [
+                    -g.trunnion_offset_m + g.barrel_length_m * turret.cos(),
+                    g.barrel_length_m * turret.sin(),
+                    g.trunnion_height_m - 1.0,
+                ],
+            );
+            let want = [
+                30.0 + cg_off[0] + lever[0],
+                2.0 + cg_off[1] + lever[1],
+                cg_off[2] + lever[2],
+            ];
+            let got = [a.muzzle_x_m, a.muzzle_y_m, a.muzzle_z_m];
+            for i in 0..3 {
+                assert!((got[i] - want[i]).abs() <= 1e-13, "{got:?} vs {want:?}");
+            }
+        }
+        // Uphill ahead lifts a barrel laid forward by the grade; a bank with
+        // the left side higher lifts one laid left by the bank.
+        let level = HullPose {
+            road_bank_rad: bank,
+            road_grade_rad: grade,
+            ..Default::default()
+        };
+        let ahead = gun_aim(&p.gun, &body, &level, 0.0);
+        assert!((ahead.elevation_rad - grade).abs() <= ANGLE_TOL);
+        let left = gun_aim(
+            &p.gun,
+            &body,
+            &HullPose {
+                turret_rad: FRAC_PI_2,
+                ..level
+            },
+            0.0,
+        );
+        let want = (grade.cos() * bank.sin()).asin();
+        assert!((left.elevation_rad - want).abs() <= ANGLE_TOL);
+    }
+}
+
+/// A smooth attitude history with its exact derivatives: angles, rates.
+fn smooth_pose(t: f64, bank: f64, grade: f64) -> HullPose {
+    HullPose {
+        yaw_rad: 0.5 * t + 0.1 * t.sin(),
+        yaw_rate_rad_s: 0.5 + 0.1 * t.cos(),
+        roll_rad: 0.3 * (2.0 * t).sin(),
+        roll_rate_rad_s: 0.6 * (2.0 * t).cos(),
+        pitch_rad: 0.2 * (3.0 * t).cos(),
+        pitch_rate_rad_s: -0.6 * (3.0 * t).sin(),
+        turret_rad: 1.0 + 0.8 * (1.5 * t).sin(),
+        turret_rate_rad_s: 1.2 * (1.5 * t).cos(),
+        road_bank_rad: bank,
+        road_grade_rad: grade,
+        ..Default::default()
+    }
+}
+
+#[test]
+fn on_a_smooth_motion_the_rates_are_the_derivatives_to_the_step_squared() {
+    // Smooth angles: the centred difference's error is h^2/6 |A'''| at
+    // most; |A'''| is bounded here by the third difference on a step of
+    // 0.01 s (times 2 for its sampling).
+    let p = VehicleParams::default();
+    let body = BodyHeights {
+        cg_height_m: 1.0,
+        roll_arm_m: 0.55,
+    };
+    let (h, big) = (1e-4, 1e-2);
+    for (bank, grade) in [(0.0, 0.0), (0.15, -0.1)] {
+        let at = |t: f64| gun_aim(&p.gun, &body, &smooth_pose(t, bank, grade), 0.0);
+        for (name, angle, rate) in [
+            (
+                "azimuth",
+                (|a: &GunAim| a.azimuth_rad) as fn(&GunAim) -> f64,
+                (|a: &GunAim| a.azimuth_rate_rad_s) as fn(&GunAim) -> f64,
+            ),
+            (
+                "elevation",
+                |a: &GunAim| a.elevation_rad,
+                |a: &GunAim| a.elevation_rate_rad_s,
+            ),
+        ] {
+            let third = (0..400)
+                .map(|k| {
+                    let t = k as f64 * big;
+                    let f = |j: f64| angle(&at(t + j * big));
+                    ((f(3.0) - 3.0 * f(2.0) + 3.0 * f(1.0) - f(0.0)) / big.powi(3)).abs()
+                })
+                .fold(0.0, f64::max);
+            let tol = h * h / 6.0 * 2.0 * third + 16.0 * f64::EPSILON * 4.0 / (2.0 * h);
+            let mut worst: f64 = 0.0;
+            for k in 0..4000 {
+                let t = k as f64 * 1e-3;
+                let centred = (angle(&at(t + h)) - angle(&at(t - h))) / (2.0 * h);
+                let err = (centred - rate(&at(t))).abs();
+                worst = worst.max(err);
+                assert!(err <= tol, "{name} at {t} s: {err} > {tol}");
+            }
+            assert!(
+                tol < 1e-5,
+                "{name}: the tolerance must be tight ({tol}, worst {worst})"
+            );
+        }
+    }
 }

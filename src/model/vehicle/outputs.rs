@@ -13,7 +13,7 @@
 use super::derivative::{Forces, StepInputs};
 use super::evaluation as kernels;
 use super::{idx, RunningSummary, State, Vehicle, NO_TIP_OVER_S};
-use crate::model::aim::{self, GunAim, HullPose};
+use crate::model::aim::{self, BodyHeights, GunAim, HullPose};
 use crate::model::handling::YawMoments;
 use crate::model::params::Unit;
 use crate::model::rollover;
@@ -292,7 +292,6 @@ outputs! {
 /// turret's, and the commanded bearing of the last step.
 fn gun_aim_at(a: &At) -> GunAim {
     let (x, p) = (a.x, &a.v.params);
-    let h = p.ride.cg_height_m;
     let pose = HullPose {
         yaw_rad: x[idx::YAW],
         roll_rad: x[idx::ROLL],
@@ -302,20 +301,20 @@ fn gun_aim_at(a: &At) -> GunAim {
         pitch_rate_rad_s: x[idx::PITCH_RATE],
         turret_rad: x[idx::TURRET],
         turret_rate_rad_s: x[idx::TURRET_RATE],
-        cg_earth_m: aim::sprung_cg_earth_m(
-            x[idx::X],
-            x[idx::Y],
-            x[idx::YAW],
-            x[idx::ROLL],
-            x[idx::PITCH],
-            x[idx::HEAVE],
-            h,
-            a.v.derived.ride.roll_arm_m,
-        ),
+        frame_x_m: x[idx::X],
+        frame_y_m: x[idx::Y],
+        heave_m: x[idx::HEAVE],
+        // The road is level (the model has no road bank or grade inputs).
+        road_bank_rad: 0.0,
+        road_grade_rad: 0.0,
+    };
+    let body = BodyHeights {
+        cg_height_m: p.ride.cg_height_m,
+        roll_arm_m: a.v.derived.ride.roll_arm_m,
     };
     let bearing = a.v.last_inputs.turret_bearing_rad;
     let bearing = if bearing.is_finite() { bearing } else { 0.0 };
-    aim::gun_aim(&p.gun, h, &pose, bearing)
+    aim::gun_aim(&p.gun, &body, &pose, bearing)
 }
 
 impl Vehicle {
