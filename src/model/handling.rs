@@ -14,7 +14,7 @@
 
 use crate::model::params::{check_specs, param_struct, ParamError};
 use crate::model::tyre::TyreForces4;
-use crate::model::{Wheel, GRAVITY_M_S2};
+use crate::model::Wheel;
 
 param_struct! {
     /// Handling parameters: Table 1 and eq. 15, plus what the paper omits.
@@ -67,11 +67,17 @@ pub const ROLLING_SIGN_SPEED_M_S: f64 = 0.1;
 /// stability region at 1 ms (20 kN m / (15 kg m^2 * 1 rad/s) * 1 ms = 1.3).
 pub const BRAKE_SIGN_SPEED_RAD_S: f64 = 1.0;
 
-/// Rolling resistance of eq. 15, corrected to m g C_r sign(v_x), N.
+/// Rolling resistance of eq. 15, corrected to m g_n C_r sign(v_x), N, g_n
+/// the weight's component along the road's normal, m/s^2 (g when level).
 #[inline(always)]
-pub fn rolling_resistance_n(h: &HandlingParams, mass_kg: f64, v_x: f64) -> f64 {
+pub fn rolling_resistance_n(
+    h: &HandlingParams,
+    mass_kg: f64,
+    normal_gravity_m_s2: f64,
+    v_x: f64,
+) -> f64 {
     mass_kg
-        * GRAVITY_M_S2
+        * normal_gravity_m_s2
         * h.rolling_resistance_coefficient
         * smooth_sign(v_x / ROLLING_SIGN_SPEED_M_S)
 }

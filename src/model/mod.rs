@@ -18,6 +18,8 @@
 //! * [`kingpin`]              caster and kingpin moments on the road wheels
 //! * [`gun`]        eqs. 36-38 1-DOF turret and recoil
 //! * [`powertrain`]            front-wheel drive speed hold, brakes
+//! * [`ground`]                road bank and grade (gravity in the road's
+//!   axes), per-wheel road height and rate, per-wheel friction
 //! * [`rollover`]              travel stops, tyre bottoming, axle roll, tip-over statics
 //! * [`vehicle`]               the assembly: the derivative in the paper's
 //!   order, the coupled sprung body (eqs. 1-3 with 14, 16), the step, the
@@ -30,6 +32,7 @@
 //! [`signals`] gathers their specs for the FMI layer.
 
 pub mod fastmath;
+pub mod ground;
 pub mod gun;
 pub mod handling;
 pub mod kingpin;

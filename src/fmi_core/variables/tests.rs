@@ -9,7 +9,10 @@ fn every_angle_and_angular_speed_has_a_display_unit() {
     for v in VARIABLES {
         let needs = match v.unit {
             Some(Unit::Radian | Unit::RadianPerSecond) => true,
-            Some(Unit::MetrePerSecond) => !v.name.contains("muzzle"),
+            // A road's vertical rate reads best in m/s, not km/h.
+            Some(Unit::MetrePerSecond) => {
+                !v.name.contains("muzzle") && !v.name.starts_with("road_height_rate")
+            }
             _ => false,
         };
         if needs {

@@ -168,37 +168,47 @@ pub fn anti_roll_moments_nm(r: &RideParams, roll_rad: f64, axle_roll_rad: [f64; 
 }
 
 /// The tyre deflections of eqs. 4-5, m (+ compressed, - lifted), at the
-/// hubs' displacements `wheel_z_m`: each tyre's contact point is the point
-/// of its axle that touches the road at rest, R below the hub in the wheel
-/// plane, which the axle's roll lifts by R (1 - cos phi_a).
+/// hubs' heights `hub_above_road_m` above the road under them, from rest
+/// (the hubs' displacements less the road's heights, [`Ground`]): each
+/// tyre's contact point is the point of its axle that touches the road at
+/// rest, R below the hub in the wheel plane, which the axle's roll lifts by
+/// R (1 - cos phi_a).
+///
+/// [`Ground`]: crate::model::ground::Ground
 #[inline(always)]
 pub fn tyre_deflections_m(
     c: &RideConstants,
     axles: &[AxleRoll; 2],
-    wheel_z_m: &[f64; 4],
+    hub_above_road_m: &[f64; 4],
 ) -> [f64; 4] {
     std::array::from_fn(|i| {
-        axles[i / 2].tyre_deflection_m(c.static_deflection_m[i], wheel_z_m[i], c.hub_height_m)
+        axles[i / 2].tyre_deflection_m(
+            c.static_deflection_m[i],
+            hub_above_road_m[i],
+            c.hub_height_m,
+        )
     })
 }
 
 /// The tyre forces F_t of eqs. 4-5, N: spring, damper and, past the
 /// section height, the rim ([`LimitParams::tyre_normal_force_n`]); a tyre
-/// never pulls the road.
+/// never pulls the road. The axles roll with the hubs `wheel_z_m`; the
+/// tyres deflect by the hubs' heights above the road under them,
+/// `hub_above_road_m`, and their rates (equal on a flat road).
 #[inline(always)]
 pub fn tyre_normal_loads_n(
     r: &RideParams,
     limits: &LimitParams,
     c: &RideConstants,
-    wheel_z_m: &[f64; 4],
-    wheel_z_rate_m_s: &[f64; 4],
+    (wheel_z_m, wheel_z_rate_m_s): (&[f64; 4], &[f64; 4]),
+    (hub_above_road_m, hub_above_road_rate_m_s): (&[f64; 4], &[f64; 4]),
 ) -> [f64; 4] {
     let (axles, rate) = axle_rolls(c, wheel_z_m, wheel_z_rate_m_s);
-    let deflection = tyre_deflections_m(c, &axles, wheel_z_m);
+    let deflection = tyre_deflections_m(c, &axles, hub_above_road_m);
     std::array::from_fn(|i| {
         let k = i / 2;
         let deflection_rate =
-            axles[k].tyre_deflection_rate_m_s(wheel_z_rate_m_s[i], rate[k], c.hub_height_m);
+            axles[k].tyre_deflection_rate_m_s(hub_above_road_rate_m_s[i], rate[k], c.hub_height_m);
         limits.tyre_normal_force_from_rest_n(
             r.tyre_stiffness_n_m,
             c.static_tyre_n[i],
@@ -236,6 +246,9 @@ pub struct AxleLoads {
     pub accel_m_s2: (f64, f64),
     /// The anti-roll bars' couples on the axles [front, rear], N m.
     pub anti_roll_nm: [f64; 2],
+    /// Gravity in the road's axes, m/s^2 ([`Ground`](crate::model::ground::Ground)):
+    /// (0, 0, -g) on a level road.
+    pub gravity_m_s2: [f64; 3],
 }
 
 /// Wheel hop, eqs. 4-5: the vertical accelerations of the four wheels,
@@ -270,7 +283,10 @@ pub fn wheel_hop_accelerations(
 ) -> [f64; 4] {
     let unsprung_axle = 2.0 * r.wheel_mass_kg;
     let unsprung = 2.0 * unsprung_axle;
-    let (accel_x_m_s2, accel_y_m_s2) = loads.accel_m_s2;
+    // The wheels' inertia and the road-plane components of their weight
+    // load the links alike: what they transmit is m_u (a - g).
+    let [gx, gy, gz] = loads.gravity_m_s2;
+    let (accel_x_m_s2, accel_y_m_s2) = (loads.accel_m_s2.0 - gx, loads.accel_m_s2.1 - gy);
     let mut axle_pair_n = [0.0; 2];
     for (k, pair) in axle_pair_n.iter_mut().enumerate() {
         let (left, right) = (2 * k, 2 * k + 1);
@@ -299,7 +315,7 @@ pub fn wheel_hop_accelerations(
             } else {
                 -pitch_pair_n
             };
-        acc[i] = (normal_load_n[i] - spring_n[i] + up) * c.inv_wheel_mass_1_kg - GRAVITY_M_S2;
+        acc[i] = (normal_load_n[i] - spring_n[i] + up) * c.inv_wheel_mass_1_kg + gz;
     }
     acc
 }
@@ -310,13 +326,16 @@ pub fn wheel_hop_accelerations(
 /// +-t/2 cos phi_a + h_rc sin phi_a from its roll centre; the body's centre
 /// of gravity h' sin phi to the right of the roll axis and h sin theta
 /// ahead of its ground point; the axles' centres (h_rc - R) sin phi_a to
-/// the left of their roll centres.
+/// the left of their roll centres. On a banked or graded road the weight
+/// acts along `gravity_m_s2` (road axes): the centre of gravity, at its
+/// height at rest H above the road, is projected on the road along it,
+/// H (g_x, g_y) / (-g_z) from its foot.
 pub fn support(
     r: &RideParams,
     c: &RideConstants,
     axles: &[AxleRoll; 2],
-    roll_rad: f64,
-    pitch_rad: f64,
+    (roll_rad, pitch_rad): (f64, f64),
+    gravity_m_s2: &[f64; 3],
 ) -> Support {
     let half_t = 0.5 * r.track_width_m;
     let contact_m = std::array::from_fn(|i| {
@@ -333,6 +352,11 @@ pub fn support(
         cg_x += mu * c.wheel_x_m[2 * k];
         cg_y += mu * c.roll_centre_above_hub_m[k] * axle.sin;
     }
+    // Ground: the weight's line leaves the road plane's normal.
+    let [gx, gy, gz] = *gravity_m_s2;
+    let height_moment = ms * r.cg_height_m + 2.0 * mu * c.hub_height_m;
+    cg_x += height_moment * (gx / -gz);
+    cg_y += height_moment * (gy / -gz);
     Support {
         contact_m,
         cg_m: (cg_x / m, cg_y / m),

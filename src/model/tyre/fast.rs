@@ -3,7 +3,7 @@
 //! and the peak slips tabulated at construction (from the reference's
 //! Newton solve, checked against it), what the model steps with.
 
-use super::reference::{peak_u, tyre_forces};
+use super::reference::{peak_u, tyre_forces, tyre_forces_on};
 use super::{MagicFormulaCoefficients, Stiffness, TyreForces, TyreParams};
 use crate::model::fastmath::{self, Math};
 use crate::model::lanes::{F64x4, Mask4};
@@ -157,7 +157,7 @@ impl Factors4 {
         set: &MagicFormulaCoefficients,
         law: Stiffness,
         fz: F64x4,
-        mu: f64,
+        mu: F64x4,
         stiffness_scale: f64,
     ) -> Self {
         let a = set.a.map(F64x4::splat);
@@ -167,7 +167,7 @@ impl Factors4 {
                 Stiffness::Lateral => a[2] * fastmath::sin4(a[3] * fastmath::atan4(a[4] * fz)),
                 Stiffness::Exponential => (a[2] * fz * fz + a[3] * fz) * fastmath::exp4(-a[4] * fz),
             };
-        let d = (a[0] * fz * fz + a[1] * fz) * F64x4::splat(mu);
+        let d = (a[0] * fz * fz + a[1] * fz) * mu;
         let e = a[5] * fz * fz + a[6] * fz + a[7];
         // 1 / (C D) is ready long before BCD's transcendental chain ends.
         let inv_cd = F64x4::splat(1.0) / (F64x4::splat(c) * d);
@@ -317,6 +317,14 @@ impl Tyre {
     /// the Magic Formula factors of the three channels and the peak slips.
     #[inline(always)]
     pub fn loads4(&self, fz_n: &[f64; 4]) -> TyreLoads4 {
+        self.loads4_on(fz_n, &[1.0; 4])
+    }
+
+    /// [`Tyre::loads4`] on a road whose friction under wheel i is
+    /// `friction[i]` times the tyre data's: a scale on the peak factors D
+    /// (Pacejka's lambda_mu), the slip stiffnesses BCD kept.
+    #[inline(always)]
+    pub fn loads4_on(&self, fz_n: &[f64; 4], friction: &[f64; 4]) -> TyreLoads4 {
         let p = &self.params;
         let zero = F64x4::splat(0.0);
         let fz_n = F64x4(*fz_n);
@@ -327,9 +335,10 @@ impl Tyre {
         let fz_kn =
             (fz_kn_raw * F64x4::splat(self.inv_load_scale)).min(F64x4::splat(p.max_fit_load_kn));
         let load_scale = fz_kn_raw / fz_kn;
+        let friction = F64x4(*friction);
         let (mu_y, mu_x, k) = (
-            p.mu_lateral(),
-            p.mu_longitudinal(),
+            F64x4::splat(p.mu_lateral()) * friction,
+            F64x4::splat(p.mu_longitudinal()) * friction,
             p.cornering_stiffness_scale,
         );
         let lat = Factors4::new(&p.lateral, Stiffness::Lateral, fz_kn, mu_y, k);
@@ -407,10 +416,17 @@ impl Tyre {
         fz_n: &[f64; 4],
         slip_angle_rad: &[f64; 4],
         slip_ratio: &[f64; 4],
+        friction: &[f64; 4],
     ) -> TyreForces4 {
         if M::REFERENCE {
             let t: [TyreForces; 4] = std::array::from_fn(|i| {
-                tyre_forces(&self.params, fz_n[i], slip_angle_rad[i], slip_ratio[i])
+                tyre_forces_on(
+                    &self.params,
+                    fz_n[i],
+                    slip_angle_rad[i],
+                    slip_ratio[i],
+                    friction[i],
+                )
             });
             TyreForces4 {
                 fx_n: t.map(|t| t.fx_n),
@@ -418,7 +434,7 @@ impl Tyre {
                 mz_nm: t.map(|t| t.mz_nm),
             }
         } else {
-            self.forces4(fz_n, slip_angle_rad, slip_ratio)
+            self.forces4_at(&self.loads4_on(fz_n, friction), slip_angle_rad, slip_ratio)
         }
     }
 

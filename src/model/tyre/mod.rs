@@ -31,7 +31,7 @@ pub mod fast;
 pub mod reference;
 
 pub use fast::{Tyre, TyreForces4, TyreLoads4};
-pub use reference::{tyre_forces, MagicFormulaFactors};
+pub use reference::{tyre_forces, tyre_forces_on, MagicFormulaFactors};
 
 use reference::reference_factors;
 
@@ -217,7 +217,7 @@ pub fn factors(p: &TyreParams, fz_n: f64) -> [MagicFormulaFactors; 3] {
     let fz_kn_raw = fz_n * 1e-3;
     let fz_kn = (fz_kn_raw / p.load_scale()).min(p.max_fit_load_kn);
     let scale = if fz_kn > 0.0 { fz_kn_raw / fz_kn } else { 1.0 };
-    let mut f = reference_factors(p, fz_kn);
+    let mut f = reference_factors(p, fz_kn, 1.0);
     for (i, x) in f.iter_mut().enumerate() {
         x.d *= if i == 2 { scale * p.trail_scale } else { scale };
     }

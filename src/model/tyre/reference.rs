@@ -98,6 +98,20 @@ pub(super) fn peak_u(e: f64, target: f64) -> f64 {
 /// call); the model steps with [`Tyre::forces4`](super::Tyre::forces4), the same formula with the
 /// fast kernels, within about 1e-15 of it (tests/tyre.rs).
 pub fn tyre_forces(p: &TyreParams, fz_n: f64, slip_angle_rad: f64, slip_ratio: f64) -> TyreForces {
+    tyre_forces_on(p, fz_n, slip_angle_rad, slip_ratio, 1.0)
+}
+
+/// [`tyre_forces`] on a road whose friction is `friction` times the tyre
+/// data's: a scale on the peak factors D of the three channels (Pacejka's
+/// lambda_mu), the slip stiffnesses BCD kept, so that the peak slips
+/// scale with it (docs/model.md, "Ground").
+pub fn tyre_forces_on(
+    p: &TyreParams,
+    fz_n: f64,
+    slip_angle_rad: f64,
+    slip_ratio: f64,
+    friction: f64,
+) -> TyreForces {
     if fz_n.is_nan() || fz_n <= 0.0 {
         return TyreForces::default();
     }
@@ -106,7 +120,7 @@ pub fn tyre_forces(p: &TyreParams, fz_n: f64, slip_angle_rad: f64, slip_ratio: f
     let fz_kn_raw = fz_n * 1e-3;
     let fz_kn = (fz_kn_raw / p.load_scale()).min(p.max_fit_load_kn);
     let load_scale = fz_kn_raw / fz_kn;
-    let [lat, lon, ali] = reference_factors(p, fz_kn);
+    let [lat, lon, ali] = reference_factors(p, fz_kn, friction);
 
     // The set's slip-angle input is the SAE angle in degrees; the lateral
     // force it gives is positive for positive input. In ISO signs the force
@@ -137,9 +151,13 @@ pub fn tyre_forces(p: &TyreParams, fz_n: f64, slip_angle_rad: f64, slip_ratio: f
 }
 
 /// Factors of the 1987 tyre at its load `fz_ref_kn` (friction and stiffness
-/// scales applied, the load scaling not).
-pub(super) fn reference_factors(p: &TyreParams, fz_ref_kn: f64) -> [MagicFormulaFactors; 3] {
-    let (mu_y, mu_x) = (p.mu_lateral(), p.mu_longitudinal());
+/// scales applied, the road's `friction` scale too, the load scaling not).
+pub(super) fn reference_factors(
+    p: &TyreParams,
+    fz_ref_kn: f64,
+    friction: f64,
+) -> [MagicFormulaFactors; 3] {
+    let (mu_y, mu_x) = (p.mu_lateral() * friction, p.mu_longitudinal() * friction);
     let k = p.cornering_stiffness_scale;
     [
         MagicFormulaFactors::new(&p.lateral, Stiffness::Lateral, fz_ref_kn, mu_y, k),

@@ -24,7 +24,6 @@
 
 use crate::model::gun::RecoilOnHull;
 use crate::model::ride::{BodyMotion, RideConstants, RideParams};
-use crate::model::GRAVITY_M_S2;
 
 /// What the coupled equations take from the parameters alone.
 #[derive(Clone, Copy, Debug)]
@@ -72,6 +71,8 @@ pub(super) struct BodyLoads {
     pub(super) recoil_up_n: f64,
     /// The anti-roll bars' couples on the body, summed, N m.
     pub(super) anti_roll_nm: f64,
+    /// Gravity in the road's axes, m/s^2 (ground.rs): (0, 0, -g) level.
+    pub(super) gravity_m_s2: [f64; 3],
 }
 
 /// The solution: accelerations of the centre of gravity, m/s^2, and of the
@@ -94,7 +95,10 @@ pub(super) fn body_accelerations(
     loads: &BodyLoads,
     body: &BodyMotion,
 ) -> BodyAccelerations {
-    let g = GRAVITY_M_S2;
+    // Ground: the weight along the road's normal, g on a level road; the
+    // road-plane components are in force_x and force_y (derivative.rs).
+    let [gx, gy, gz] = loads.gravity_m_s2;
+    let g = -gz;
     let h = r.cg_height_m;
     let ms = r.sprung_mass_kg;
     let m = b.total_mass_kg;
@@ -105,7 +109,7 @@ pub(super) fn body_accelerations(
     let (sp, cp) = body.sin_cos_pitch;
     let (roll_rate, pitch_rate) = (body.roll_rate_rad_s, body.pitch_rate_rad_s);
     // eqs. 1-3: the suspension's heave force and moments.
-    let mut heave_force = -ms * g + loads.recoil_up_n;
+    let mut heave_force = ms * gz + loads.recoil_up_n;
     let mut spring_roll = 0.0;
     let mut spring_pitch = 0.0;
     let mut spring_sum = 0.0;
@@ -128,6 +132,8 @@ pub(super) fn body_accelerations(
         roll_moment += (h - hrc) * link_cos * fy;
     }
     let link_inertia = b.roll_link_inertia_kg_m * link_cos;
+    // Ground: the links pass the wheels' lateral weight too, m_u (a_y - g_y).
+    roll_moment += link_inertia * gy;
     let ix = r.roll_inertia_kg_m2;
     let coupling_y = ms * roll_arm * cr;
     let lateral = force_y - ms * roll_arm * sr * roll_rate * roll_rate;
@@ -142,6 +148,8 @@ pub(super) fn body_accelerations(
         + recoil.trunnion_dz_m * recoil.force_x_n
         + h * sp * ms * g;
     let unsprung = 2.0 * unsprung_axle;
+    // Ground: the wheels' weight along the road, like their inertia.
+    let pitch_moment = pitch_moment - ground_lever * unsprung * gx;
     let iy = r.pitch_inertia_kg_m2;
     let coupling_x = ms * ground_lever;
     let longitudinal = force_x + ms * h * sp * pitch_rate * pitch_rate;

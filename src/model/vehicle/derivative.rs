@@ -103,8 +103,8 @@ impl Vehicle {
     ) -> (WheelForces, Option<TyreLoads4>) {
         let d = &self.derived;
         let mut w = WheelForces {
-            // eqs. 4-5: the tyres' vertical forces.
-            normal_load_n: d.normal_loads_n(&self.params, x),
+            // eqs. 4-5: the tyres' vertical forces, on the road's heights.
+            normal_load_n: d.normal_loads_n(&self.params, x, &self.ground),
             sin_cos_steer: (sin_steer, cos_steer),
             ..WheelForces::default()
         };
@@ -138,12 +138,19 @@ impl Vehicle {
             } else {
                 (w.slip_angle_rad, w.slip_ratio)
             };
-            w.tyre = d.tyre.forces4_with::<M>(&w.normal_load_n, &angle, &ratio);
+            w.tyre = d.tyre.forces4_with::<M>(
+                &w.normal_load_n,
+                &angle,
+                &ratio,
+                &self.ground.friction_scale,
+            );
             return (w, None);
         }
         let loads = match loads {
             Some(l) => *l,
-            None => d.tyre.loads4(&w.normal_load_n),
+            None => d
+                .tyre
+                .loads4_on(&w.normal_load_n, &self.ground.friction_scale),
         };
         if d.relaxation.is_active() {
             let (ky, kx) = loads.slip_stiffness4();
@@ -262,7 +269,9 @@ impl Vehicle {
             p.ride.cg_height_m,
         );
         let aero = aero_drag_n(hp, vx);
-        let rolling = rolling_resistance_n(hp, d.total_mass_kg, vx);
+        let gravity = &self.ground.gravity_m_s2;
+        let rolling =
+            rolling_resistance_n(hp, d.total_mass_kg, self.ground.normal_gravity_m_s2(), vx);
         // The recoil along the barrel, which rolls and pitches with the body:
         // body x is (cos theta, 0, -sin theta) on the road, body y
         // (sin theta sin phi, cos phi, cos theta sin phi).
@@ -271,8 +280,13 @@ impl Vehicle {
         let recoil_road_x = recoil.force_x_n * c_pitch + recoil.force_y_n * s_pitch * s_roll;
         let recoil_road_y = recoil.force_y_n * c_roll;
         let recoil_up_n = recoil.force_y_n * c_pitch * s_roll - recoil.force_x_n * s_pitch;
-        let force_x = on_body.force_x_n - aero - rolling + recoil_road_x;
-        let force_y = on_body.axle_force_y_n[0] + on_body.axle_force_y_n[1] + recoil_road_y;
+        // Ground: the weight's components along the banked, graded road.
+        let force_x =
+            on_body.force_x_n - aero - rolling + recoil_road_x + d.total_mass_kg * gravity[0];
+        let force_y = on_body.axle_force_y_n[0]
+            + on_body.axle_force_y_n[1]
+            + recoil_road_y
+            + d.total_mass_kg * gravity[1];
         let turret_torque =
             turret_drive_torque_nm(&p.gun, u.turret_bearing_rad - turret, x[idx::TURRET_RATE]);
         let moments = YawMoments {
@@ -396,6 +410,7 @@ impl Vehicle {
             recoil: on_vehicle.recoil,
             recoil_up_n: on_vehicle.recoil_up_n,
             anti_roll_nm: anti_roll_nm[0] + anti_roll_nm[1],
+            gravity_m_s2: self.ground.gravity_m_s2,
         };
         let a = body_accelerations(r, &d.ride, &d.body, &loads, &body);
 
@@ -414,6 +429,7 @@ impl Vehicle {
             axle_force_y_n: on_body.axle_force_y_n,
             accel_m_s2: (a.accel_x_m_s2, a.accel_y_m_s2),
             anti_roll_nm,
+            gravity_m_s2: self.ground.gravity_m_s2,
         };
         let hop = ride::wheel_hop_accelerations(
             r,

@@ -9,6 +9,7 @@ use super::body::BodyConstants;
 use super::derivative::four;
 use super::evaluation::cpu_has_avx2;
 use super::{idx, Evaluation, State, VehicleParams};
+use crate::model::ground::Ground;
 use crate::model::handling::{aero_drag_n, rolling_resistance_n};
 use crate::model::kingpin::KingpinGeometry;
 use crate::model::ride::{self, RideConstants};
@@ -16,6 +17,7 @@ use crate::model::rollover::Stability;
 use crate::model::steering::SteeringConstants;
 use crate::model::tyre::{self, Tyre};
 use crate::model::tyre_relaxation::Relaxation;
+use crate::model::GRAVITY_M_S2;
 
 /// Geometry, static loads and tyre tables derived once from the parameters.
 #[derive(Clone, Debug)]
@@ -51,37 +53,53 @@ pub(super) struct Reciprocals {
 }
 
 impl Derived {
-    /// Tyre normal loads at state `x`, N ([`ride::tyre_normal_loads_n`]).
+    /// Tyre normal loads at state `x` on `ground`, N
+    /// ([`ride::tyre_normal_loads_n`]).
     #[inline(always)]
-    pub(super) fn normal_loads_n(&self, p: &VehicleParams, x: &State) -> [f64; 4] {
+    pub(super) fn normal_loads_n(&self, p: &VehicleParams, x: &State, ground: &Ground) -> [f64; 4] {
+        let (wheel_z_m, wheel_z_rate_m_s) = (four(x, idx::WHEEL_Z), four(x, idx::WHEEL_Z_RATE));
         ride::tyre_normal_loads_n(
             &p.ride,
             &p.limits,
             &self.ride,
-            four(x, idx::WHEEL_Z),
-            four(x, idx::WHEEL_Z_RATE),
+            (wheel_z_m, wheel_z_rate_m_s),
+            (
+                &ground.hub_above_road_m(wheel_z_m),
+                &ground.hub_above_road_rate_m_s(wheel_z_rate_m_s),
+            ),
         )
     }
 
-    /// Tyre deflections at state `x`, m (+ compressed, - lifted).
-    pub(super) fn tyre_deflections_m(&self, x: &State) -> [f64; 4] {
+    /// Tyre deflections at state `x` on `ground`, m (+ compressed, - lifted).
+    pub(super) fn tyre_deflections_m(&self, x: &State, ground: &Ground) -> [f64; 4] {
         let (axles, _) = ride::axle_rolls(
             &self.ride,
             four(x, idx::WHEEL_Z),
             four(x, idx::WHEEL_Z_RATE),
         );
-        ride::tyre_deflections_m(&self.ride, &axles, four(x, idx::WHEEL_Z))
+        ride::tyre_deflections_m(
+            &self.ride,
+            &axles,
+            &ground.hub_above_road_m(four(x, idx::WHEEL_Z)),
+        )
     }
 
     /// The gravity levers of the whole vehicle about the edges of its
-    /// support at state `x` ([`ride::support`]).
-    pub(super) fn stability(&self, p: &VehicleParams, x: &State) -> Stability {
+    /// support at state `x` on `ground` ([`ride::support`]).
+    pub(super) fn stability(&self, p: &VehicleParams, x: &State, ground: &Ground) -> Stability {
         let (axles, _) = ride::axle_rolls(
             &self.ride,
             four(x, idx::WHEEL_Z),
             four(x, idx::WHEEL_Z_RATE),
         );
-        ride::support(&p.ride, &self.ride, &axles, x[idx::ROLL], x[idx::PITCH]).stability()
+        ride::support(
+            &p.ride,
+            &self.ride,
+            &axles,
+            (x[idx::ROLL], x[idx::PITCH]),
+            &ground.gravity_m_s2,
+        )
+        .stability()
     }
 
     pub(super) fn new(p: &VehicleParams) -> Self {
@@ -89,7 +107,7 @@ impl Derived {
         let total_mass_kg = r.total_mass_kg();
         let h = &p.handling;
         let v0 = p.sim.initial_speed_m_s;
-        let resist = aero_drag_n(h, v0) + rolling_resistance_n(h, total_mass_kg, v0);
+        let resist = aero_drag_n(h, v0) + rolling_resistance_n(h, total_mass_kg, GRAVITY_M_S2, v0);
         let cruise_torque_nm =
             resist * h.tyre_radius_m + 4.0 * h.wheel_viscous_friction_n_m_s * v0 / h.tyre_radius_m;
         let hull_yaw_inertia_kg_m2 = h.yaw_inertia_kg_m2 - p.gun.turret_inertia_kg_m2;

@@ -5,10 +5,11 @@
 //! every input against [`INPUTS`]; the FMI layer takes unit, range, start
 //! and description from the specs.
 
+use crate::model::ground::Ground;
 use crate::model::params::{Range, Unit};
 
 /// Inputs, held constant over a step.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Inputs {
     /// Steering-wheel angle theta_sw, rad (+ = turn left), held by the
     /// driver (ignored in hands-off mode, `steering.hands_off`).
@@ -24,6 +25,68 @@ pub struct Inputs {
     pub afs_road_wheel_angle_rad: f64,
     /// Brake torque per wheel [FL, FR, RL, RR], N m (>= 0).
     pub brake_torque_nm: [f64; 4],
+    // --- the ground (crate::model::ground, docs/model.md "Ground") ---
+    /// Road bank angle, rad (+ = the road's left side higher: a positive
+    /// ISO roll of the road's plane under the vehicle's heading).
+    pub road_bank_rad: f64,
+    /// Road grade angle, rad (+ = uphill ahead: a negative ISO pitch of the
+    /// road's plane).
+    pub road_grade_rad: f64,
+    /// Road height under each wheel [FL, FR, RL, RR] above the level the
+    /// vehicle stood on at rest, along the road's normal, m (+ = up).
+    pub road_height_m: [f64; 4],
+    /// Its rate, m/s: the tyres' dampers see it.
+    pub road_height_rate_m_s: [f64; 4],
+    /// Friction under each wheel as a scale on the tyre's peak friction
+    /// (its Magic Formula peak factors D), - (1 = the tyre data's road).
+    pub road_friction_scale: [f64; 4],
+}
+
+impl Default for Inputs {
+    /// At rest on a level, flat road of the tyre data's friction.
+    fn default() -> Self {
+        Self {
+            steering_wheel_angle_rad: 0.0,
+            steering_wheel_torque_nm: 0.0,
+            fire_trigger: false,
+            turret_bearing_rad: 0.0,
+            afs_road_wheel_angle_rad: 0.0,
+            brake_torque_nm: [0.0; 4],
+            road_bank_rad: 0.0,
+            road_grade_rad: 0.0,
+            road_height_m: [0.0; 4],
+            road_height_rate_m_s: [0.0; 4],
+            road_friction_scale: [1.0; 4],
+        }
+    }
+}
+
+impl Inputs {
+    /// The ground these inputs describe.
+    pub fn ground(&self) -> Ground {
+        Ground::new(
+            self.road_bank_rad,
+            self.road_grade_rad,
+            self.road_height_m,
+            self.road_height_rate_m_s,
+            self.road_friction_scale,
+        )
+    }
+}
+
+impl Ground {
+    /// Whether this is the ground of `inputs` (to the bit).
+    pub(super) fn is_of(&self, inputs: &Inputs) -> bool {
+        self.bank_rad.to_bits() == inputs.road_bank_rad.to_bits()
+            && self.grade_rad.to_bits() == inputs.road_grade_rad.to_bits()
+            && bits(&self.road_height_m) == bits(&inputs.road_height_m)
+            && bits(&self.road_height_rate_m_s) == bits(&inputs.road_height_rate_m_s)
+            && bits(&self.friction_scale) == bits(&inputs.road_friction_scale)
+    }
+}
+
+fn bits(values: &[f64; 4]) -> [u64; 4] {
+    values.map(f64::to_bits)
 }
 
 /// How an input is read and written, in its own type.
@@ -88,6 +151,23 @@ pub const MAX_AFS_ANGLE_RAD: f64 = 15.0 * (std::f64::consts::PI / 180.0);
 /// Largest brake torque accepted per wheel, N m: well above what locks a
 /// wheel of this vehicle on dry asphalt.
 pub const MAX_BRAKE_TORQUE_NM: f64 = 20_000.0;
+/// Largest road bank or grade angle accepted, rad (35 deg): beyond the
+/// 60 % grade (31 deg) a military wheeled vehicle is specified to climb,
+/// and short of this vehicle's static tip-over bank, atan(t / 2h), about
+/// 44 deg (gravity itself is exact at any angle).
+pub const MAX_ROAD_ANGLE_RAD: f64 = 35.0 * (std::f64::consts::PI / 180.0);
+/// Largest road height under a wheel accepted, m, either way: the 0.5 m
+/// vertical step a wheeled armoured vehicle is specified to climb, far
+/// beyond the few centimetres of an ISO 8608 class C-E profile (the tyre
+/// bottoms on its rim long before it).
+pub const MAX_ROAD_HEIGHT_M: f64 = 0.5;
+/// Largest rate of the road's height under a wheel accepted, m/s: a 50 %
+/// slope at the model's top speed of 40 m/s.
+pub const MAX_ROAD_HEIGHT_RATE_M_S: f64 = 20.0;
+/// Accepted range of the per-wheel friction scale, -: from 0.05 (glare ice
+/// against the dry asphalt of the tyre data) to 1.5 (above any road tyre
+/// on a dry, high-grip surface).
+pub const ROAD_FRICTION_SCALE_RANGE: (f64, f64) = (0.05, 1.5);
 
 /// The inputs, one `const` each.
 #[allow(non_upper_case_globals)]
@@ -155,6 +235,63 @@ pub mod input {
         "Brake torque on the rear-right wheel",
         brake_torque_nm[3]
     );
+    // --- the ground (crate::model::ground, docs/model.md "Ground") ---
+    pub const road_bank_rad: &InputSpec = real_input!(
+        "road_bank_rad", Radian, Range::Between(-MAX_ROAD_ANGLE_RAD, MAX_ROAD_ANGLE_RAD),
+        "Road bank angle under the vehicle (positive = the road's left side higher); tilts gravity in the road's axes exactly",
+        road_bank_rad);
+    pub const road_grade_rad: &InputSpec = real_input!(
+        "road_grade_rad", Radian, Range::Between(-MAX_ROAD_ANGLE_RAD, MAX_ROAD_ANGLE_RAD),
+        "Road grade angle under the vehicle (positive = uphill ahead); tilts gravity in the road's axes exactly",
+        road_grade_rad);
+    pub const road_height_fl_m: &InputSpec = real_input!(
+        "road_height_m[FL]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
+        "Road height under the front-left wheel above the level road of rest (positive up): compresses its tyre",
+        road_height_m[0]);
+    pub const road_height_fr_m: &InputSpec = real_input!(
+        "road_height_m[FR]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
+        "Road height under the front-right wheel above the level road of rest (positive up): compresses its tyre",
+        road_height_m[1]);
+    pub const road_height_rl_m: &InputSpec = real_input!(
+        "road_height_m[RL]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
+        "Road height under the rear-left wheel above the level road of rest (positive up): compresses its tyre",
+        road_height_m[2]);
+    pub const road_height_rr_m: &InputSpec = real_input!(
+        "road_height_m[RR]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
+        "Road height under the rear-right wheel above the level road of rest (positive up): compresses its tyre",
+        road_height_m[3]);
+    pub const road_height_rate_fl_m_s: &InputSpec = real_input!(
+        "road_height_rate_m_s[FL]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
+        "Rate of the road height under the front-left wheel (positive rising): its tyre's damper sees it",
+        road_height_rate_m_s[0]);
+    pub const road_height_rate_fr_m_s: &InputSpec = real_input!(
+        "road_height_rate_m_s[FR]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
+        "Rate of the road height under the front-right wheel (positive rising): its tyre's damper sees it",
+        road_height_rate_m_s[1]);
+    pub const road_height_rate_rl_m_s: &InputSpec = real_input!(
+        "road_height_rate_m_s[RL]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
+        "Rate of the road height under the rear-left wheel (positive rising): its tyre's damper sees it",
+        road_height_rate_m_s[2]);
+    pub const road_height_rate_rr_m_s: &InputSpec = real_input!(
+        "road_height_rate_m_s[RR]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
+        "Rate of the road height under the rear-right wheel (positive rising): its tyre's damper sees it",
+        road_height_rate_m_s[3]);
+    pub const road_friction_scale_fl: &InputSpec = real_input!(
+        "road_friction_scale[FL]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
+        "Road friction under the front-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        road_friction_scale[0]);
+    pub const road_friction_scale_fr: &InputSpec = real_input!(
+        "road_friction_scale[FR]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
+        "Road friction under the front-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        road_friction_scale[1]);
+    pub const road_friction_scale_rl: &InputSpec = real_input!(
+        "road_friction_scale[RL]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
+        "Road friction under the rear-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        road_friction_scale[2]);
+    pub const road_friction_scale_rr: &InputSpec = real_input!(
+        "road_friction_scale[RR]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
+        "Road friction under the rear-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        road_friction_scale[3]);
 }
 
 /// Every input, in the order [`Vehicle::advance_to`](crate::model::Vehicle::advance_to) checks them.
@@ -168,6 +305,20 @@ pub const INPUTS: &[&InputSpec] = &[
     input::brake_torque_fr_nm,
     input::brake_torque_rl_nm,
     input::brake_torque_rr_nm,
+    input::road_bank_rad,
+    input::road_grade_rad,
+    input::road_height_fl_m,
+    input::road_height_fr_m,
+    input::road_height_rl_m,
+    input::road_height_rr_m,
+    input::road_height_rate_fl_m_s,
+    input::road_height_rate_fr_m_s,
+    input::road_height_rate_rl_m_s,
+    input::road_height_rate_rr_m_s,
+    input::road_friction_scale_fl,
+    input::road_friction_scale_fr,
+    input::road_friction_scale_rl,
+    input::road_friction_scale_rr,
 ];
 
 impl std::fmt::Debug for InputSpec {

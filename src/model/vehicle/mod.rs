@@ -42,6 +42,7 @@ pub use params::{sim_param, ModelParam, SimParams, VehicleParams};
 pub use state::{idx, State, NO_TIP_OVER_S, SERIAL_STATE_LEN};
 pub use summary::RunningSummary;
 
+use crate::model::ground::Ground;
 use crate::model::gun::FiringState;
 use crate::model::params::ParamError;
 use crate::model::steering::Steering;
@@ -71,6 +72,9 @@ pub struct Vehicle {
     /// The inputs of the last [`Vehicle::advance_to`] that passed
     /// [`check_inputs`].
     checked_inputs: Option<Inputs>,
+    /// The ground the state stands on: that of the last step's inputs
+    /// (a level, flat road before the first step).
+    ground: Ground,
 }
 
 /// The four tyres at the vehicle's current state, the front wheels steered
@@ -115,7 +119,12 @@ impl Vehicle {
         x[idx::TURRET] = bearing;
         let steering = Steering::new(&params.steering);
         let mut summary = RunningSummary::default();
-        summary.update(&x, &derived.normal_loads_n(&params, &x), 0.0, 0.0);
+        summary.update(
+            &x,
+            &derived.normal_loads_n(&params, &x, &Ground::default()),
+            0.0,
+            0.0,
+        );
         let afs = inputs.afs_road_wheel_angle_rad;
         let delta0 = steering.road_wheel_angle_rad() + if afs.is_finite() { afs } else { 0.0 };
         let mut vehicle = Self {
@@ -131,6 +140,7 @@ impl Vehicle {
             summary,
             tyres_now: TyresAtState::default(),
             checked_inputs: None,
+            ground: Ground::default(),
         };
         // The tyres start in their steady state: the lagged slips are the
         // kinematic ones (V_s / V), so the start is the same with and

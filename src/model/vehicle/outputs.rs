@@ -228,14 +228,14 @@ outputs! {
         any_wheel_lift_off "wheel_lift_off (any)"
         "True while any tyre's normal load is zero (a wheel has left the ground)";
     Wheels wheel_lift_m: Metre =
-        |a: &At| rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x)),
+        |a: &At| rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x, &a.v.ground)),
         [wheel_lift_fl_m wheel_lift_fr_m wheel_lift_rl_m wheel_lift_rr_m],
         "Height above the road of the contact point of the tyre", " (0 on the ground)";
     Flag two_wheel_lift: One = |a: &At| {
-        rollover::two_wheel_lift(&rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x)))
+        rollover::two_wheel_lift(&rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x, &a.v.ground)))
     }, "True while both wheels of one side are at least 50.8 mm off the road (NHTSA's two-wheel lift)";
     Real stability_margin_m: Metre =
-        |a: &At| a.v.derived.stability(&a.v.params, a.x).margin().0,
+        |a: &At| a.v.derived.stability(&a.v.params, a.x, &a.v.ground).margin().0,
         "Stability margin: the smallest gravity lever of the whole vehicle about the lines of its left, right, front and rear contact points (the vehicle tips over where it crosses zero moving out)";
     Plain tyre_lateral_force_n: [f64; 4] = |a: &At| a.f.tyre_lateral_force_n,
         "Lateral force of each tyre in its wheel's frame, N (+ = to the left), FL FR RL RR";

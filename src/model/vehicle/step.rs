@@ -119,6 +119,13 @@ impl Vehicle {
     ) -> Result<(), StepError> {
         let saved_steering = self.steering.clone();
         let saved_firing = self.firing.clone();
+        // The ground of these inputs acts over this step; tyres evaluated
+        // on another are stale.
+        let saved_ground = self.ground;
+        if !self.ground.is_of(inputs) {
+            self.ground = inputs.ground();
+            self.tyres_now.valid = false;
+        }
 
         let start = StepInputs {
             road_wheel_angle_rad: self.road_wheel_angle_rad(inputs),
@@ -206,6 +213,7 @@ impl Vehicle {
         if !all_finite(x1.as_slice()) || !steering_ok {
             self.steering = saved_steering;
             self.firing = saved_firing;
+            self.ground = saved_ground;
             return Err(StepError::Diverged {
                 time_s: self.time_s,
             });
@@ -213,10 +221,11 @@ impl Vehicle {
         // Tip-over from statics: the whole centre of gravity crossed the
         // line of the outer contact points over this step, moving outwards.
         let d = &self.derived;
-        let after = d.stability(&self.params, &x1);
-        if let Some(edge) = after.tipped_since(&d.stability(&self.params, &x0)) {
+        let after = d.stability(&self.params, &x1, &self.ground);
+        if let Some(edge) = after.tipped_since(&d.stability(&self.params, &x0, &self.ground)) {
             self.steering = saved_steering;
             self.firing = saved_firing;
+            self.ground = saved_ground;
             let time_s = self.time_s + dt_s;
             self.tip_over_time_s = Some(time_s);
             let axis = match edge {
