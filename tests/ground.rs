@@ -51,8 +51,9 @@ fn banked(bank_rad: f64) -> Inputs {
 /// the hubs, R above the road; the body's share m_s,k of the side force
 /// enters through the link at the roll centre h_rc,k; the contact points lie
 /// R below the hubs in the wheel planes, so they move R phi_k sideways):
-/// about its centre, t dF_k = K_k (phi - phi_k) + h_rc,k m_s,k a
-/// + R 2 m_w a + R phi_k W_k, W_k the axle's load; the tyres (k_t each)
+/// about its centre,
+/// t dF_k = K_k (phi - phi_k) + h_rc,k m_s,k a + R 2 m_w a + R phi_k W_k,
+/// W_k the axle's load; the tyres (k_t each)
 /// give t dF_k = k_t t^2 / 2 phi_k. Returns (phi, [dF_front, dF_rear]),
 /// dF_k = (F_z,right - F_z,left) / 2 of axle k, N.
 fn bank_statics(p: &VehicleParams, bank_rad: f64) -> (f64, [f64; 2]) {
@@ -165,7 +166,7 @@ fn the_bank_is_mirror_symmetric() {
 /// (uphill). Body: 2 (F_sf + F_sr) = m_s g_n; about its ground point, with
 /// the longitudinal forces reaching it at the ground and its weight
 /// displaced h theta forwards by the pitch,
-/// -2 l_f F_sf + 2 l_r F_sr - h m_s g sin(grade) + h theta m_s g_n = 0.
+/// 2 l_r F_sr - 2 l_f F_sf - h m_s g sin(grade) + h theta m_s g_n = 0.
 /// Returns (hub displacement [front, rear], heave, pitch, axle loads
 /// [front, rear]).
 fn pitch_statics(
