@@ -221,51 +221,51 @@
       <Real declaredType="Angle" unit="rad" displayUnit="deg" min="-0.6108652381980153" max="0.6108652381980153" start="0"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="road_height_fl" valueReference="12" description="Road height under the front-left wheel above the level road of rest (positive up): compresses its tyre" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_fl" valueReference="12" description="Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the front-left wheel" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="road_height_fr" valueReference="13" description="Road height under the front-right wheel above the level road of rest (positive up): compresses its tyre" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_fr" valueReference="13" description="Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the front-right wheel" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="road_height_rl" valueReference="14" description="Road height under the rear-left wheel above the level road of rest (positive up): compresses its tyre" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_rl" valueReference="14" description="Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the rear-left wheel" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="road_height_rr" valueReference="15" description="Road height under the rear-right wheel above the level road of rest (positive up): compresses its tyre" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_rr" valueReference="15" description="Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the rear-right wheel" causality="input" variability="continuous">
       <Real declaredType="Length" unit="m" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="road_height_rate_fl" valueReference="16" description="Rate of the road height under the front-left wheel (positive rising): its tyre's damper sees it" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_rate_fl" valueReference="16" description="Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the front-left wheel" causality="input" variability="continuous">
       <Real declaredType="Velocity" unit="m/s" min="-20" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="road_height_rate_fr" valueReference="17" description="Rate of the road height under the front-right wheel (positive rising): its tyre's damper sees it" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_rate_fr" valueReference="17" description="Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the front-right wheel" causality="input" variability="continuous">
       <Real declaredType="Velocity" unit="m/s" min="-20" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="road_height_rate_rl" valueReference="18" description="Rate of the road height under the rear-left wheel (positive rising): its tyre's damper sees it" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_rate_rl" valueReference="18" description="Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the rear-left wheel" causality="input" variability="continuous">
       <Real declaredType="Velocity" unit="m/s" min="-20" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="road_height_rate_rr" valueReference="19" description="Rate of the road height under the rear-right wheel (positive rising): its tyre's damper sees it" causality="input" variability="continuous">
+    <ScalarVariable name="road_height_rate_rr" valueReference="19" description="Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the rear-right wheel" causality="input" variability="continuous">
       <Real declaredType="Velocity" unit="m/s" min="-20" max="20" start="0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="road_friction_scale_fl" valueReference="20" description="Road friction under the front-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)" causality="input" variability="continuous">
+    <ScalarVariable name="road_friction_scale_fl" valueReference="20" description="Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the front-left wheel" causality="input" variability="continuous">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="1.5" start="1"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="road_friction_scale_fr" valueReference="21" description="Road friction under the front-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)" causality="input" variability="continuous">
+    <ScalarVariable name="road_friction_scale_fr" valueReference="21" description="Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the front-right wheel" causality="input" variability="continuous">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="1.5" start="1"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="road_friction_scale_rl" valueReference="22" description="Road friction under the rear-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)" causality="input" variability="continuous">
+    <ScalarVariable name="road_friction_scale_rl" valueReference="22" description="Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the rear-left wheel" causality="input" variability="continuous">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="1.5" start="1"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="road_friction_scale_rr" valueReference="23" description="Road friction under the rear-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)" causality="input" variability="continuous">
+    <ScalarVariable name="road_friction_scale_rr" valueReference="23" description="Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the rear-right wheel" causality="input" variability="continuous">
       <Real declaredType="Dimensionless" unit="1" min="0.05" max="1.5" start="1"/>
     </ScalarVariable>
     <!-- index 25 -->

@@ -55,6 +55,10 @@ class Case:
     fire_times_s: tuple = ()
     steering_wheel_angle_rad: Callable[[float], float] | None = None
     driver: object | None = None
+    #: the road under the wheels (an avfmu.road.WheelRoad): its heights and
+    #: rates are set each step from the vehicle's distance and speed at the
+    #: step's start (longitudinal_position, longitudinal_speed)
+    road: object | None = None
 
     @property
     def n_steps(self) -> int:
@@ -167,6 +171,12 @@ def run(inst: Instance, case: Case) -> Result:
     done, phase, status = 0, "starting", "ok"
     trig_vr, trig = inst.buffers(["fire_trigger"], fmi2Boolean)
     steer_vr, steer = inst.buffers(["steering_wheel_angle"], fmi2Real)
+    road = case.road
+    if road is not None:
+        from .road import HEIGHT_INPUTS, RATE_INPUTS
+        road_vr, road_values = inst.buffers(list(HEIGHT_INPUTS + RATE_INPUTS), fmi2Real)
+        col = {name: j for j, name in enumerate(rec.reals)}
+        at_x, at_v = col["longitudinal_position"], col["longitudinal_speed"]
     fire = case.fire_steps
     steering = case.steering_wheel_angle_rad
     driver = case.driver
@@ -209,6 +219,13 @@ def run(inst: Instance, case: Case) -> Result:
             if st > 1:
                 status, phase = STATUS_NAMES.get(st, "error"), f"setting steering_wheel_angle = {steer[0]:.6g} rad at t = {t0:g} s"
                 break
+            if road is not None:
+                heights, rates = road.wheel_inputs(real[k][at_x], real[k][at_v])
+                road_values[:] = heights + rates
+                st = set_real(c, road_vr, 8, road_values)
+                if st > 1:
+                    status, phase = STATUS_NAMES.get(st, "error"), f"setting the road heights {heights} m at t = {t0:g} s"
+                    break
             st = do_step(c, t0, (k + 1) * h - t0, 1)
             if st > 1:
                 status, phase = STATUS_NAMES.get(st, "error"), f"fmi2DoStep from t = {t0:.6g} s"
@@ -247,7 +264,8 @@ def run(inst: Instance, case: Case) -> Result:
 def can_run_summary(inst: Instance, case: Case) -> bool:
     """The FMU has the summary outputs and the case needs no per-step input."""
     return (all(n in inst.vars for n in metricsmod.SUMMARY_OUTPUTS)
-            and case.driver is None and case.steering_wheel_angle_rad is None)
+            and case.driver is None and case.steering_wheel_angle_rad is None
+            and case.road is None)
 
 
 FINAL_OUTPUTS = ("yaw_angle", "lateral_displacement", "longitudinal_speed")

@@ -230,6 +230,7 @@ def agreement(results: list[CaseResult], condition: str) -> dict | None:
 def _standard(r: CaseResult) -> bool:
     s = r.scenario
     return (s.steering_wheel_angle_deg == [(0.0, 0.0)] and s.road_friction == 1.0
+            and s.road_class is None
             and s.fire_times_s == [1.5] and s.duration_s == 5.0 and not r.outcome.ended_early)
 
 

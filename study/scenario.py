@@ -11,6 +11,8 @@ study/scenarios/ are examples to copy):
     fire_times_s = [1.5]           # required; trigger held for one step at each
     steering_wheel_angle_deg = 0.0 # optional; a number, or [[t_s, deg], ...]
     road_friction = 1.0            # optional; tyre peak-force scale
+    road_class = "C"               # optional; an ISO 8608 road (A-H) under the wheels
+    road_seed = 1                  # optional (with road_class); the same seed, the same road
     duration_s = 5.0               # optional
     step_s = 0.001                 # optional; communication (and sample) step
 
@@ -57,7 +59,7 @@ PAPER_KEYS = ("peak_abs_yaw_rate_rad_s", "peak_abs_yaw_angle_rad", "peak_abs_lat
 TOP_KEYS = {
     "name", "title", "speed_kmh", "ammunition", "bearing_deg", "fire_times_s",
     "steering_wheel_angle_deg", "road_friction", "duration_s", "step_s",
-    "custom_ammunition", "paper",
+    "custom_ammunition", "paper", "road_class", "road_seed",
 }
 REQUIRED = ("speed_kmh", "ammunition", "bearing_deg", "fire_times_s")
 
@@ -77,6 +79,9 @@ class Scenario:
     fire_times_s: list[float]
     steering_wheel_angle_deg: list[tuple[float, float]]  # (time s, angle deg); one row = constant
     road_friction: float = 1.0
+    #: ISO 8608 class of the road under the wheels (None: flat) and its seed
+    road_class: str | None = None
+    road_seed: int = 1
     duration_s: float = 5.0
     step_s: float = 1e-3
     custom: dict[str, float] = field(default_factory=dict)
@@ -325,9 +330,24 @@ def from_dict(data: dict, path: Path, text: str = "") -> Scenario:
         for k in p:
             paper[k] = c.number(p, k, "paper", lo=0.0)
 
+    road_class = None
+    if "road_class" in data:
+        road_class = c.string(data, "road_class").strip().upper()
+        if road_class not in tuple("ABCDEFGH"):
+            c.fail("road_class", f"expected an ISO 8608 class \"A\" to \"H\", got {data['road_class']!r}")
+    road_seed = 1
+    if "road_seed" in data:
+        if road_class is None:
+            c.fail("road_seed", "only allowed with road_class")
+        v = data["road_seed"]
+        if isinstance(v, bool) or not isinstance(v, int) or v < 0:
+            c.fail("road_seed", f"expected a non-negative integer, got {_describe(v)}")
+        road_seed = v
+
     title = c.string(data, "title") if "title" in data else (
-        f"{speed:g} km/h, {AMMUNITION_LABELS[ammo]}, {bearing:g} deg")
+        f"{speed:g} km/h, {AMMUNITION_LABELS[ammo]}, {bearing:g} deg"
+        + (f", class {road_class} road" if road_class else ""))
     return Scenario(name=name, title=title, path=path, speed_kmh=speed, ammunition=ammo,
                     bearing_deg=bearing, fire_times_s=fire, steering_wheel_angle_deg=steering,
-                    road_friction=friction, duration_s=duration, step_s=step,
-                    custom=custom, paper=paper, text=text)
+                    road_friction=friction, road_class=road_class, road_seed=road_seed,
+                    duration_s=duration, step_s=step, custom=custom, paper=paper, text=text)

@@ -10,6 +10,11 @@ Conditions:
 - ``driver``: the single-point preview driver of :mod:`avfmu.driver`
   steers the wheel each step to bring the vehicle back onto its initial
   path (the scenario's steering table is not used).
+
+A scenario with a ``road_class`` runs on that ISO 8608 road
+(:func:`avfmu.road.wheel_road`, from its ``road_seed``): each step sets the
+four wheels' road heights and rates from the distance and speed at the
+step's start.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from avfmu.driver import preview_driver_for
+from avfmu.road import WheelRoad, wheel_road
 from avfmu.simulate import Case, Result, run
 
 from .scenario import Scenario
@@ -64,9 +70,20 @@ class Runner:
     def close(self):
         self.inst.close()
 
+    def road_for(self, sc: Scenario, start_values: dict) -> WheelRoad:
+        """The scenario's ISO 8608 road under this vehicle's wheels, long
+        enough for the run at up to twice its initial speed."""
+        def value(name):
+            return float(start_values.get(name, self.inst.vars[name].start))
+        length = 2.0 * sc.speed_kmh / 3.6 * sc.duration_s + 50.0
+        return wheel_road(sc.road_class, sc.road_seed, length,
+                          value("cg_to_front_axle"), value("cg_to_rear_axle"))
+
     def run(self, sc: Scenario, condition: str, start_values: dict) -> CaseResult:
         case = Case(start_values=dict(start_values), name=f"{sc.name} ({CONDITIONS[condition]})",
                     duration_s=sc.duration_s, step_s=sc.step_s, fire_times_s=tuple(sc.fire_times_s))
+        if sc.road_class is not None:
+            case.road = self.road_for(sc, start_values)
         if condition == "driver":
             case.start_values.pop("steering_wheel_angle", None)
             case.driver = preview_driver_for(self.inst, start_values, **self.driver_params)

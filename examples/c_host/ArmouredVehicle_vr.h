@@ -23,18 +23,18 @@
 #define VR_BRAKE_TORQUE_RR 8u /* input Real, N.m: Brake torque on the rear-right wheel */
 #define VR_ROAD_BANK_ANGLE 10u /* input Real, rad: Road bank angle under the vehicle (positive = the road's left side higher); tilts gravity in the road's axes exactly */
 #define VR_ROAD_GRADE_ANGLE 11u /* input Real, rad: Road grade angle under the vehicle (positive = uphill ahead); tilts gravity in the road's axes exactly */
-#define VR_ROAD_HEIGHT_FL 12u /* input Real, m: Road height under the front-left wheel above the level road of rest (positive up): compresses its tyre */
-#define VR_ROAD_HEIGHT_FR 13u /* input Real, m: Road height under the front-right wheel above the level road of rest (positive up): compresses its tyre */
-#define VR_ROAD_HEIGHT_RL 14u /* input Real, m: Road height under the rear-left wheel above the level road of rest (positive up): compresses its tyre */
-#define VR_ROAD_HEIGHT_RR 15u /* input Real, m: Road height under the rear-right wheel above the level road of rest (positive up): compresses its tyre */
-#define VR_ROAD_HEIGHT_RATE_FL 16u /* input Real, m/s: Rate of the road height under the front-left wheel (positive rising): its tyre's damper sees it */
-#define VR_ROAD_HEIGHT_RATE_FR 17u /* input Real, m/s: Rate of the road height under the front-right wheel (positive rising): its tyre's damper sees it */
-#define VR_ROAD_HEIGHT_RATE_RL 18u /* input Real, m/s: Rate of the road height under the rear-left wheel (positive rising): its tyre's damper sees it */
-#define VR_ROAD_HEIGHT_RATE_RR 19u /* input Real, m/s: Rate of the road height under the rear-right wheel (positive rising): its tyre's damper sees it */
-#define VR_ROAD_FRICTION_SCALE_FL 20u /* input Real, 1: Road friction under the front-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road) */
-#define VR_ROAD_FRICTION_SCALE_FR 21u /* input Real, 1: Road friction under the front-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road) */
-#define VR_ROAD_FRICTION_SCALE_RL 22u /* input Real, 1: Road friction under the rear-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road) */
-#define VR_ROAD_FRICTION_SCALE_RR 23u /* input Real, 1: Road friction under the rear-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road) */
+#define VR_ROAD_HEIGHT_FL 12u /* input Real, m: Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the front-left wheel */
+#define VR_ROAD_HEIGHT_FR 13u /* input Real, m: Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the front-right wheel */
+#define VR_ROAD_HEIGHT_RL 14u /* input Real, m: Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the rear-left wheel */
+#define VR_ROAD_HEIGHT_RR 15u /* input Real, m: Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the rear-right wheel */
+#define VR_ROAD_HEIGHT_RATE_FL 16u /* input Real, m/s: Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the front-left wheel */
+#define VR_ROAD_HEIGHT_RATE_FR 17u /* input Real, m/s: Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the front-right wheel */
+#define VR_ROAD_HEIGHT_RATE_RL 18u /* input Real, m/s: Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the rear-left wheel */
+#define VR_ROAD_HEIGHT_RATE_RR 19u /* input Real, m/s: Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the rear-right wheel */
+#define VR_ROAD_FRICTION_SCALE_FL 20u /* input Real, 1: Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the front-left wheel */
+#define VR_ROAD_FRICTION_SCALE_FR 21u /* input Real, 1: Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the front-right wheel */
+#define VR_ROAD_FRICTION_SCALE_RL 22u /* input Real, 1: Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the rear-left wheel */
+#define VR_ROAD_FRICTION_SCALE_RR 23u /* input Real, 1: Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the rear-right wheel */
 #define VR_YAW_RATE 100u /* output Real, rad/s: Yaw rate r of the hull */
 #define VR_LATERAL_DISPLACEMENT 101u /* output Real, m: Earth-frame lateral position Y of the centre of gravity (departure from the initial path) */
 #define VR_YAW_ANGLE 102u /* output Real, rad: Yaw (heading) angle psi of the hull */

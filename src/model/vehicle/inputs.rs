@@ -246,51 +246,51 @@ pub mod input {
         road_grade_rad);
     pub const road_height_fl_m: &InputSpec = real_input!(
         "road_height_m[FL]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
-        "Road height under the front-left wheel above the level road of rest (positive up): compresses its tyre",
+        "Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the front-left wheel",
         road_height_m[0]);
     pub const road_height_fr_m: &InputSpec = real_input!(
         "road_height_m[FR]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
-        "Road height under the front-right wheel above the level road of rest (positive up): compresses its tyre",
+        "Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the front-right wheel",
         road_height_m[1]);
     pub const road_height_rl_m: &InputSpec = real_input!(
         "road_height_m[RL]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
-        "Road height under the rear-left wheel above the level road of rest (positive up): compresses its tyre",
+        "Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the rear-left wheel",
         road_height_m[2]);
     pub const road_height_rr_m: &InputSpec = real_input!(
         "road_height_m[RR]", Metre, Range::Between(-MAX_ROAD_HEIGHT_M, MAX_ROAD_HEIGHT_M),
-        "Road height under the rear-right wheel above the level road of rest (positive up): compresses its tyre",
+        "Road height under the tyre above the level road of rest (positive up; it compresses the tyre), on the rear-right wheel",
         road_height_m[3]);
     pub const road_height_rate_fl_m_s: &InputSpec = real_input!(
         "road_height_rate_m_s[FL]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
-        "Rate of the road height under the front-left wheel (positive rising): its tyre's damper sees it",
+        "Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the front-left wheel",
         road_height_rate_m_s[0]);
     pub const road_height_rate_fr_m_s: &InputSpec = real_input!(
         "road_height_rate_m_s[FR]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
-        "Rate of the road height under the front-right wheel (positive rising): its tyre's damper sees it",
+        "Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the front-right wheel",
         road_height_rate_m_s[1]);
     pub const road_height_rate_rl_m_s: &InputSpec = real_input!(
         "road_height_rate_m_s[RL]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
-        "Rate of the road height under the rear-left wheel (positive rising): its tyre's damper sees it",
+        "Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the rear-left wheel",
         road_height_rate_m_s[2]);
     pub const road_height_rate_rr_m_s: &InputSpec = real_input!(
         "road_height_rate_m_s[RR]", MetrePerSecond, Range::Between(-MAX_ROAD_HEIGHT_RATE_M_S, MAX_ROAD_HEIGHT_RATE_M_S),
-        "Rate of the road height under the rear-right wheel (positive rising): its tyre's damper sees it",
+        "Rate of the road height under the tyre (positive rising; the tyre's damper sees it), on the rear-right wheel",
         road_height_rate_m_s[3]);
     pub const road_friction_scale_fl: &InputSpec = real_input!(
         "road_friction_scale[FL]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
-        "Road friction under the front-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        "Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the front-left wheel",
         road_friction_scale[0]);
     pub const road_friction_scale_fr: &InputSpec = real_input!(
         "road_friction_scale[FR]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
-        "Road friction under the front-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        "Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the front-right wheel",
         road_friction_scale[1]);
     pub const road_friction_scale_rl: &InputSpec = real_input!(
         "road_friction_scale[RL]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
-        "Road friction under the rear-left wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        "Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the rear-left wheel",
         road_friction_scale[2]);
     pub const road_friction_scale_rr: &InputSpec = real_input!(
         "road_friction_scale[RR]", One, Range::Between(ROAD_FRICTION_SCALE_RANGE.0, ROAD_FRICTION_SCALE_RANGE.1),
-        "Road friction under the rear-right wheel as a scale on its tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road)",
+        "Road friction as a scale on the tyre's peak friction (Pacejka's lambda_mu on the peak factors D; 1 = the tyre data's road), on the rear-right wheel",
         road_friction_scale[3]);
 }
 
