@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ArmouredVehicle" guid="{e8a7f2c0-d192-41b1-8479-310d71af1ce2}" description="17-DOF wheeled armoured vehicle with a gun turret: lateral response to firing impact (Aparow et al.)" version="0.1.0" author="The armoured_vehicle developers" license="MIT" generationTool="armoured_vehicle 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="2.0" modelName="ArmouredVehicle" guid="{a967f891-6dfd-4a05-b3db-151d17185899}" description="17-DOF wheeled armoured vehicle with a gun turret: lateral response to firing impact (Aparow et al.)" version="0.1.0" author="The armoured_vehicle developers" license="MIT" generationTool="armoured_vehicle 0.1.0 (src/fmi/model_description.rs)" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="ArmouredVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">

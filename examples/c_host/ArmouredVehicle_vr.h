@@ -9,7 +9,7 @@
 #define ARMOUREDVEHICLE_VR_H
 
 #define ARMOUREDVEHICLE_MODEL_IDENTIFIER "ArmouredVehicle"
-#define ARMOUREDVEHICLE_GUID "{e8a7f2c0-d192-41b1-8479-310d71af1ce2}"
+#define ARMOUREDVEHICLE_GUID "{a967f891-6dfd-4a05-b3db-151d17185899}"
 
 #define VR_TIME 0u /* independent Real, s: Simulation time */
 #define VR_STEERING_WHEEL_ANGLE 1u /* input Real, rad: Steering-wheel angle theta_sw (positive turns left, ISO 8855) */

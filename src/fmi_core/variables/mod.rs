@@ -55,7 +55,7 @@ pub const MODEL_IDENTIFIER: &str = "ArmouredVehicle";
 pub const AUTHOR: &str = "The armoured_vehicle developers";
 pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
 /// Changes whenever the variable table or the model's meaning changes.
-pub const GUID: &str = "{e8a7f2c0-d192-41b1-8479-310d71af1ce2}";
+pub const GUID: &str = "{a967f891-6dfd-4a05-b3db-151d17185899}";
 
 mod dependencies;
 mod rows;
