@@ -20,6 +20,8 @@
 //! * [`aim`]                   where the gun points: earth-frame azimuth and
 //!   elevation, their rates, aim error, muzzle position
 //! * [`powertrain`]            front-wheel drive speed hold, brakes
+//! * [`ground`]                road bank and grade (gravity in the road's
+//!   axes), per-wheel road height and rate, per-wheel friction
 //! * [`rollover`]              travel stops, tyre bottoming, axle roll, tip-over statics
 //! * [`vehicle`]               the assembly: the derivative in the paper's
 //!   order, the coupled sprung body (eqs. 1-3 with 14, 16), the step, the
@@ -33,6 +35,7 @@
 
 pub mod aim;
 pub mod fastmath;
+pub mod ground;
 pub mod gun;
 pub mod handling;
 pub mod kingpin;

@@ -230,14 +230,14 @@ outputs! {
         any_wheel_lift_off "wheel_lift_off (any)"
         "True while any tyre's normal load is zero (a wheel has left the ground)";
     Wheels wheel_lift_m: Metre =
-        |a: &At| rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x)),
+        |a: &At| rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x, &a.v.ground)),
         [wheel_lift_fl_m wheel_lift_fr_m wheel_lift_rl_m wheel_lift_rr_m],
         "Height above the road of the contact point of the tyre", " (0 on the ground)";
     Flag two_wheel_lift: One = |a: &At| {
-        rollover::two_wheel_lift(&rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x)))
+        rollover::two_wheel_lift(&rollover::lift_heights_m(&a.v.derived.tyre_deflections_m(a.x, &a.v.ground)))
     }, "True while both wheels of one side are at least 50.8 mm off the road (NHTSA's two-wheel lift)";
     Real stability_margin_m: Metre =
-        |a: &At| a.v.derived.stability(&a.v.params, a.x).margin().0,
+        |a: &At| a.v.derived.stability(&a.v.params, a.x, &a.v.ground).margin().0,
         "Stability margin: the smallest gravity lever of the whole vehicle about the lines of its left, right, front and rear contact points (the vehicle tips over where it crosses zero moving out)";
     Plain tyre_lateral_force_n: [f64; 4] = |a: &At| a.f.tyre_lateral_force_n,
         "Lateral force of each tyre in its wheel's frame, N (+ = to the left), FL FR RL RR";
@@ -304,9 +304,8 @@ fn gun_aim_at(a: &At) -> GunAim {
         frame_x_m: x[idx::X],
         frame_y_m: x[idx::Y],
         heave_m: x[idx::HEAVE],
-        // The road is level (the model has no road bank or grade inputs).
-        road_bank_rad: 0.0,
-        road_grade_rad: 0.0,
+        road_bank_rad: a.v.ground.bank_rad,
+        road_grade_rad: a.v.ground.grade_rad,
     };
     let body = BodyHeights {
         cg_height_m: p.ride.cg_height_m,
