@@ -2,6 +2,14 @@
 //! ([`F64x4`], one per wheel) with the polynomial kernels of `fastmath`
 //! and the peak slips tabulated at construction (from the reference's
 //! Newton solve, checked against it), what the model steps with.
+//!
+//! The tables depend on two coefficient sets and the fitted load range
+//! only, and cost about 160 us to build and check: they are built once per
+//! distinct set and shared ([`PeakSlipTables`], a small process-wide cache),
+//! so that a reset, a re-initialization or a deserialization with the same
+//! tyre pays a look-up, not the build.
+
+use std::sync::{Arc, Mutex};
 
 use super::reference::{peak_u, tyre_forces};
 use super::{MagicFormulaCoefficients, Stiffness, TyreForces, TyreParams};
@@ -266,16 +274,114 @@ pub struct Tyre {
     params: TyreParams,
     /// 1 / [`TyreParams::load_scale`].
     inv_load_scale: f64,
-    lateral_peak: PeakSlipTable,
-    longitudinal_peak: PeakSlipTable,
+    /// Shared with every tyre of the same coefficient sets and load range.
+    peaks: Arc<PeakSlipTables>,
+}
+
+/// The lateral and longitudinal peak-slip tables of one tyre: immutable
+/// once built, shared through an [`Arc`] by every [`Tyre`] whose
+/// [`PeakSlipKey`] is the same (threads included: nothing in it changes).
+#[derive(Debug)]
+struct PeakSlipTables {
+    lateral: PeakSlipTable,
+    longitudinal: PeakSlipTable,
+}
+
+/// What the peak-slip tables depend on, as bits: the lateral and the
+/// longitudinal coefficient sets (a1..a11, C) and `max_fit_load_kn`.
+/// Friction and stiffness scales, the rated load and the aligning set do
+/// not enter the tables, so a sweep over them shares one.
+type PeakSlipKey = [u64; 2 * 12 + 1];
+
+fn peak_slip_key(p: &TyreParams) -> PeakSlipKey {
+    let mut key = [0; 2 * 12 + 1];
+    let values = p.lateral.a.iter().chain([&p.lateral.shape_c]);
+    let values = values.chain(p.longitudinal.a.iter().chain([&p.longitudinal.shape_c]));
+    for (k, v) in key.iter_mut().zip(values.chain([&p.max_fit_load_kn])) {
+        *k = v.to_bits();
+    }
+    key
+}
+
+/// Distinct tyres whose tables the cache keeps: the model's vehicles and a
+/// few fits at once (each about 8 KiB). A sweep over more coefficient sets
+/// than this rebuilds, as every construction did before the cache; the
+/// least recently used set goes first, so the cache never grows.
+pub const PEAK_SLIP_CACHE_CAPACITY: usize = 16;
+
+/// The cache: most recently used first. A lock held only to look up or to
+/// insert, never while a table is built (two threads that miss at once
+/// both build the same bits; the second insert finds the first).
+static PEAK_SLIP_CACHE: Mutex<Vec<(PeakSlipKey, Arc<PeakSlipTables>)>> = Mutex::new(Vec::new());
+
+fn peak_slip_cache() -> std::sync::MutexGuard<'static, Vec<(PeakSlipKey, Arc<PeakSlipTables>)>> {
+    // A panic while the lock was held cannot leave a half-written entry
+    // (entries are pushed whole): go on with the list.
+    PEAK_SLIP_CACHE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+impl PeakSlipTables {
+    fn build(p: &TyreParams) -> Self {
+        Self {
+            lateral: PeakSlipTable::new(&p.lateral, p.max_fit_load_kn),
+            longitudinal: PeakSlipTable::new(&p.longitudinal, p.max_fit_load_kn),
+        }
+    }
+
+    /// The tables of `p`, from the cache or built (and then cached).
+    fn shared(p: &TyreParams) -> Arc<Self> {
+        let key = peak_slip_key(p);
+        let hit = |cache: &mut Vec<(PeakSlipKey, Arc<Self>)>| {
+            let i = cache.iter().position(|(k, _)| *k == key)?;
+            let entry = cache.remove(i);
+            let tables = Arc::clone(&entry.1);
+            cache.insert(0, entry);
+            Some(tables)
+        };
+        if let Some(tables) = hit(&mut peak_slip_cache()) {
+            return tables;
+        }
+        let built = Arc::new(Self::build(p));
+        let mut cache = peak_slip_cache();
+        if let Some(tables) = hit(&mut cache) {
+            return tables;
+        }
+        cache.truncate(PEAK_SLIP_CACHE_CAPACITY - 1);
+        cache.insert(0, (key, Arc::clone(&built)));
+        built
+    }
+}
+
+/// Empties the peak-slip cache: the next [`Tyre::new`] of every tyre builds
+/// its tables again (for the benchmark of a cold construction and the
+/// cache's tests). Tyres alive keep theirs.
+pub fn clear_peak_slip_cache() {
+    peak_slip_cache().clear();
+}
+
+/// The number of tyres whose tables are cached (at most
+/// [`PEAK_SLIP_CACHE_CAPACITY`]).
+pub fn peak_slip_cache_len() -> usize {
+    peak_slip_cache().len()
 }
 
 impl Tyre {
+    /// The tyre of `params`, its peak-slip tables from the cache when a
+    /// tyre of the same coefficient sets was built before.
     pub fn new(params: &TyreParams) -> Self {
+        Self::with_tables(params, PeakSlipTables::shared(params))
+    }
+
+    /// [`Tyre::new`] with tables built here, bypassing the cache (and
+    /// leaving it as it is): the same bits, at the full cost.
+    pub fn new_uncached(params: &TyreParams) -> Self {
+        Self::with_tables(params, Arc::new(PeakSlipTables::build(params)))
+    }
+
+    fn with_tables(params: &TyreParams, peaks: Arc<PeakSlipTables>) -> Self {
         Self {
             inv_load_scale: 1.0 / params.load_scale(),
-            lateral_peak: PeakSlipTable::new(&params.lateral, params.max_fit_load_kn),
-            longitudinal_peak: PeakSlipTable::new(&params.longitudinal, params.max_fit_load_kn),
+            peaks,
             params: params.clone(),
         }
     }
@@ -284,12 +390,18 @@ impl Tyre {
         &self.params
     }
 
+    /// Whether this tyre and `other` use the same peak-slip tables in
+    /// memory (a cache hit), not merely equal ones.
+    pub fn shares_peak_slip_tables(&self, other: &Tyre) -> bool {
+        Arc::ptr_eq(&self.peaks, &other.peaks)
+    }
+
     /// Whether the lateral and longitudinal peak slips come from their
     /// tables (false: Newton's method at every call).
     pub fn peak_slip_tabulated(&self) -> [bool; 2] {
         [
-            self.lateral_peak.nodes.is_some(),
-            self.longitudinal_peak.nodes.is_some(),
+            self.peaks.lateral.nodes.is_some(),
+            self.peaks.longitudinal.nodes.is_some(),
         ]
     }
 
@@ -341,8 +453,8 @@ impl Tyre {
             p.longitudinal_stiffness_scale,
         );
         let ali = Factors4::new(&p.aligning, Stiffness::Exponential, fz_kn, mu_y, k);
-        let u_lat = self.lateral_peak.peak_u4(&lat, fz_kn);
-        let u_lon = self.longitudinal_peak.peak_u4(&lon, fz_kn);
+        let u_lat = self.peaks.lateral.peak_u4(&lat, fz_kn);
+        let u_lon = self.peaks.longitudinal.peak_u4(&lon, fz_kn);
         // Peak slip u* / |B|, infinite where |B| < 1e-12 (as peak_slip):
         // there the normalised slip is 0 and B x = B s inf.
         let inf = F64x4::splat(f64::INFINITY);
