@@ -3,9 +3,21 @@
 //! paper's whole 5 s firing case; the recoil step also with the SSE2
 //! baseline (`Evaluation::FastBaseline`) and the reference evaluation
 //! (`Evaluation::Reference`), for the speed-ups under one load.
+//! Then the per-case and FMU state operations (issue 27, part 4):
+//! `Vehicle::new` with its peak-slip tables built (cold) and from the
+//! cache, and through the FMI 2.0 and 3.0 C API the state's get + set, its
+//! size, its serialization and its deserialization.
 //! Run with `cargo bench --bench model`; `benchmarks/run` prints the
 //! README's table of the medians.
 use std::hint::black_box;
+use std::ptr::null_mut;
+
+#[path = "../tests/fmi_common/mod.rs"]
+mod fmi_common;
+use fmi_common::fmi3::{fmi3FreeFMUState, fmi3GetFMUState, fmi3SetFMUState, Fmu3};
+use fmi_common::*;
+
+use armoured_vehicle::model::tyre::fast::clear_peak_slip_cache;
 
 use armoured_vehicle::model::gun::Ammunition;
 use armoured_vehicle::model::vehicle::Evaluation;
@@ -91,15 +103,101 @@ fn firing_case(c: &mut Criterion) {
     group.finish();
 }
 
-/// Building a vehicle (parameters checked, peak-slip tables computed): what
-/// every fmi2ExitInitializationMode and so every sweep case pays once.
+/// Building a vehicle (parameters checked, constants derived): what every
+/// fmi2ExitInitializationMode and so every sweep case pays once. Cold: the
+/// peak-slip tables built and checked (every construction before the
+/// cache; a tyre not seen before); cached: the tables of a tyre built
+/// before (a reset, a new case of a sweep).
 fn construction(c: &mut Criterion) {
     let params = VehicleParams::default();
     let inputs = Inputs::default();
-    c.bench_function("vehicle_new", |b| {
+    c.bench_function("vehicle_new/cold", |b| {
+        b.iter(|| {
+            clear_peak_slip_cache();
+            Vehicle::new(black_box(params.clone()), &inputs).expect("valid")
+        })
+    });
+    c.bench_function("vehicle_new/cached", |b| {
         b.iter(|| Vehicle::new(black_box(params.clone()), &inputs).expect("valid"))
     });
 }
 
-criterion_group!(benches, one_step, firing_case, construction);
+/// A C-API byte buffer's pointer.
+fn bytes_ptr(buf: &[u8]) -> *const fmi2Byte {
+    buf.as_ptr() as *const fmi2Byte
+}
+
+/// The FMU state operations through the C API, 0.12 s into the paper's
+/// firing case at 90 deg (the recoil pulse over, the hull moving): get
+/// into a state the importer holds + set it back (what a what-if search
+/// does at every branch), the serialized size, serialization, and
+/// deserialization into the instance that wrote it (its parameters) and
+/// into a fresh instance (fmpy's restore: no vehicle yet, built once).
+fn fmu_state(c: &mut Criterion) {
+    let f = after_a_shot();
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2OK);
+    let mut group = c.benchmark_group("fmu_state");
+    group.bench_function("fmi2_get_set", |b| {
+        b.iter(|| unsafe {
+            assert_eq!(fmi2GetFMUstate(f.c, black_box(&mut s)), fmi2OK);
+            assert_eq!(fmi2SetFMUstate(f.c, black_box(s)), fmi2OK);
+        })
+    });
+    let mut n = 0usize;
+    group.bench_function("fmi2_serialized_size", |b| {
+        b.iter(|| unsafe {
+            assert_eq!(
+                fmi2SerializedFMUstateSize(f.c, black_box(s), &mut n),
+                fmi2OK
+            );
+        })
+    });
+    let mut buf = vec![0u8; n];
+    group.bench_function("fmi2_serialize", |b| {
+        b.iter(|| unsafe {
+            let out = buf.as_mut_ptr() as *mut fmi2Byte;
+            assert_eq!(fmi2SerializeFMUstate(f.c, black_box(s), out, n), fmi2OK);
+        })
+    });
+    let mut restored: fmi2FMUstate = null_mut();
+    group.bench_function("fmi2_deserialize", |b| {
+        b.iter(|| unsafe {
+            let r = fmi2DeSerializeFMUstate(f.c, bytes_ptr(black_box(&buf)), n, &mut restored);
+            assert_eq!(r, fmi2OK);
+        })
+    });
+    let fresh = Fmu::named("fresh");
+    let mut into_fresh: fmi2FMUstate = null_mut();
+    group.bench_function("fmi2_deserialize_fresh_instance", |b| {
+        b.iter(|| unsafe {
+            let r =
+                fmi2DeSerializeFMUstate(fresh.c, bytes_ptr(black_box(&buf)), n, &mut into_fresh);
+            assert_eq!(r, fmi2OK);
+        })
+    });
+    unsafe {
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut restored), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(fresh.c, &mut into_fresh), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(f.c, &mut s), fmi2OK);
+    }
+
+    let f3 = Fmu3::new(false, false);
+    f3.init_at(0.0, None);
+    for k in 0..100 {
+        assert_eq!(f3.step(f64::from(k) * 1e-3, 1e-3).0, 0);
+    }
+    let mut s3 = null_mut();
+    assert_eq!(unsafe { fmi3GetFMUState(f3.c, &mut s3) }, 0);
+    group.bench_function("fmi3_get_set", |b| {
+        b.iter(|| unsafe {
+            assert_eq!(fmi3GetFMUState(f3.c, black_box(&mut s3)), 0);
+            assert_eq!(fmi3SetFMUState(f3.c, black_box(s3)), 0);
+        })
+    });
+    assert_eq!(unsafe { fmi3FreeFMUState(f3.c, &mut s3) }, 0);
+    group.finish();
+}
+
+criterion_group!(benches, one_step, firing_case, construction, fmu_state);
 criterion_main!(benches);

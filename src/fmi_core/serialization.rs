@@ -38,6 +38,7 @@ use crate::fmi_core::instance::InstanceData;
 use crate::fmi_core::state::ModelState;
 use crate::fmi_core::variables::{self, VarType, VARIABLES};
 use crate::model::vehicle::SERIAL_STATE_LEN;
+use crate::model::Vehicle;
 
 pub const MAGIC: &[u8; 8] = b"AVFMUST\0";
 pub const FORMAT_VERSION: u32 = 3;
@@ -65,8 +66,27 @@ fn type_tag(t: VarType) -> u8 {
     }
 }
 
+/// The number of parameters and inputs a state stores (the table's, fixed).
+fn stored_count() -> usize {
+    static COUNT: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *COUNT.get_or_init(|| VARIABLES.iter().filter(|v| v.is_stored()).count())
+}
+
+/// The length of [`serialize`]'s buffer for `d`, from the layout above
+/// (fmi2SerializedFMUstateSize: nothing is written to find it).
+pub fn serialized_len(d: &InstanceData) -> usize {
+    let times = 1 + 8 + 1 + 8 + 8;
+    let values = 4 + 13 * stored_count() + 1;
+    let vehicle = 1 + if d.vehicle.is_some() {
+        8 + 4 + 8 * SERIAL_STATE_LEN
+    } else {
+        0
+    };
+    HEADER_LEN + 4 + variables::GUID.len() + times + values + vehicle + CHECKSUM_LEN
+}
+
 pub fn serialize(d: &InstanceData) -> Vec<u8> {
-    let mut b = Vec::with_capacity(256 + 8 * SERIAL_STATE_LEN);
+    let mut b = Vec::with_capacity(serialized_len(d));
     b.extend_from_slice(MAGIC);
     b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     b.extend_from_slice(&0u64.to_le_bytes()); // total length, patched below
@@ -103,6 +123,7 @@ pub fn serialize(d: &InstanceData) -> Vec<u8> {
     b[12..20].copy_from_slice(&total.to_le_bytes());
     let sum = fnv1a64(&b);
     b.extend_from_slice(&sum.to_le_bytes());
+    debug_assert_eq!(b.len(), serialized_len(d));
     b
 }
 
@@ -176,19 +197,26 @@ fn restorable(s: ModelState, fmi3: bool) -> bool {
 }
 
 /// Rebuilds the instance data of an FMI 2.0 instance from a buffer written
-/// by [`serialize`].
-pub fn deserialize(buf: &[u8]) -> Result<InstanceData, FmiError> {
-    deserialize_reason(buf, false).map_err(FmiError::RejectedState)
+/// by [`serialize`]. `like`: a vehicle (the instance's) whose parameters
+/// the buffer's probably are; when they are, bit for bit, the restored
+/// vehicle shares what they derive instead of deriving it again. Either
+/// way the result is the same, and checked the same.
+pub fn deserialize(buf: &[u8], like: Option<&Vehicle>) -> Result<InstanceData, FmiError> {
+    deserialize_reason(buf, false, like).map_err(FmiError::RejectedState)
 }
 
 /// [`deserialize`] for an FMI 3.0 instance: the same format, the states of
 /// FMI 3.0.
-pub fn deserialize_fmi3(buf: &[u8]) -> Result<InstanceData, FmiError> {
-    deserialize_reason(buf, true).map_err(FmiError::RejectedState)
+pub fn deserialize_fmi3(buf: &[u8], like: Option<&Vehicle>) -> Result<InstanceData, FmiError> {
+    deserialize_reason(buf, true, like).map_err(FmiError::RejectedState)
 }
 
 /// [`deserialize`] with the reason for a rejection in words.
-fn deserialize_reason(buf: &[u8], fmi3: bool) -> Result<InstanceData, String> {
+fn deserialize_reason(
+    buf: &[u8],
+    fmi3: bool,
+    like: Option<&Vehicle>,
+) -> Result<InstanceData, String> {
     let e = |m: String| m;
     if buf.len() < HEADER_LEN + CHECKSUM_LEN {
         return Err(e(format!(
@@ -232,10 +260,10 @@ fn deserialize_reason(buf: &[u8], fmi3: bool) -> Result<InstanceData, String> {
             variables::GUID
         )));
     }
-    read_body(&mut r, fmi3).map_err(e)
+    read_body(&mut r, fmi3, like).map_err(e)
 }
 
-fn read_body(r: &mut Reader, fmi3: bool) -> Result<InstanceData, String> {
+fn read_body(r: &mut Reader, fmi3: bool, like: Option<&Vehicle>) -> Result<InstanceData, String> {
     let mut d = InstanceData::new();
     let state = r.u8("state")?;
     d.state = ModelState::from_u8(state)
@@ -322,10 +350,16 @@ fn read_body(r: &mut Reader, fmi3: bool) -> Result<InstanceData, String> {
         for x in s.iter_mut() {
             *x = r.f64("model state")?;
         }
-        let mut vehicle = d.build_vehicle().map_err(|e| e.to_string())?;
-        vehicle
-            .read_state(&s)
-            .map_err(|e| format!("model state: {e}"))?;
+        let params = d.params();
+        let vehicle = match like.filter(|v| v.has_params(&params)) {
+            Some(like) => like.restored(d.inputs(), &s),
+            None => {
+                let mut vehicle =
+                    Vehicle::new(params, d.inputs()).map_err(|e| FmiError::from(e).to_string())?;
+                vehicle.read_state(&s).map(|()| vehicle)
+            }
+        }
+        .map_err(|e| format!("model state: {e}"))?;
         // The FMI time bookkeeping relies on the vehicle's own clock.
         if vehicle.time_s().to_bits() != model_time.to_bits() {
             return Err(format!(
@@ -357,7 +391,7 @@ fn read_body(r: &mut Reader, fmi3: bool) -> Result<InstanceData, String> {
         // A tip-over ends the run: a state still stepping after one is not
         // a state any call sequence leaves.
         let stepping = matches!(d.state, ModelState::StepComplete | ModelState::EventMode);
-        if stepping && vehicle.outputs().tipped_over {
+        if stepping && vehicle.tipped_over() {
             return Err(format!(
                 "model state: a tip-over is recorded, in state {} (after a tip-over the FMU only reads, terminates or restores)",
                 d.state.name()
@@ -397,7 +431,7 @@ mod tests {
         d.comm_time = 1.5;
         d.stop_time = Some(7.0);
         let b = serialize(&d);
-        let back = deserialize(&b).unwrap();
+        let back = deserialize(&b, None).unwrap();
         assert_eq!(serialize(&back), b);
         assert_eq!(back.state, ModelState::Instantiated);
         assert_eq!(back.stop_time, Some(7.0));
@@ -412,9 +446,9 @@ mod tests {
         for i in 0..b.len() {
             let mut c = b.clone();
             c[i] ^= 0x5a;
-            assert!(deserialize(&c).is_err(), "flip at {i}");
-            assert!(deserialize(&b[..i]).is_err(), "truncated to {i}");
+            assert!(deserialize(&c, None).is_err(), "flip at {i}");
+            assert!(deserialize(&b[..i], None).is_err(), "truncated to {i}");
         }
-        assert!(deserialize(&b).is_ok());
+        assert!(deserialize(&b, None).is_ok());
     }
 }

@@ -50,7 +50,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         if size.is_null() {
             return Err(null("size"));
         }
-        *size = serialization::serialize(&st.data).len();
+        *size = serialization::serialized_len(&st.data);
         Ok(Status::Ok)
     })
 }
@@ -89,7 +89,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     guarded(c, Func::DeSerializeFMUstate, |inst| {
         let bytes =
             slice(serializedState as *const u8, size).ok_or_else(|| null("serializedState"))?;
-        let data = serialization::deserialize(bytes)?;
+        let data = serialization::deserialize(bytes, inst.data.vehicle.as_ref())?;
         fmu_state::store(FMUstate, data, "FMUstate pointer", &inst.states)?;
         Ok(Status::Ok)
     })

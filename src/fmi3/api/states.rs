@@ -67,7 +67,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
 ) -> fmi3Status {
     guarded(instance, Func::SerializedFMUStateSize, |_| {
         let st = fmu_state::lookup(FMUState, "FMUState")?;
-        put(size, serialization::serialize(&st.data).len(), "size")?;
+        put(size, serialization::serialized_len(&st.data), "size")?;
         Ok(Status::Ok)
     })
 }
@@ -104,7 +104,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 ) -> fmi3Status {
     guarded(instance, Func::DeserializeFMUState, |inst| {
         let bytes = slice(serializedState, size).ok_or_else(|| null("serializedState"))?;
-        let data = serialization::deserialize_fmi3(bytes)?;
+        let data = serialization::deserialize_fmi3(bytes, inst.data.vehicle.as_ref())?;
         fmu_state::store(FMUState, data, "FMUState pointer", &inst.states)?;
         Ok(Status::Ok)
     })

@@ -49,12 +49,15 @@ use crate::model::tyre::TyreLoads4;
 use crate::model::tyre_relaxation;
 use derivative::WheelForces;
 use derived::Derived;
+use std::sync::Arc;
 
-/// The vehicle: parameters and the complete dynamic state.
+/// The vehicle: parameters and the complete dynamic state. The parameters
+/// and what is derived from them are immutable and shared ([`Arc`]): a
+/// clone (an FMU state) copies the dynamic state only.
 #[derive(Clone, Debug)]
 pub struct Vehicle {
-    params: VehicleParams,
-    derived: Derived,
+    params: Arc<VehicleParams>,
+    derived: Arc<Derived>,
     time_s: f64,
     x: State,
     steering: Steering,
@@ -100,7 +103,36 @@ impl Vehicle {
     /// its turret already laid on the commanded bearing of `inputs`.
     pub fn new(params: VehicleParams, inputs: &Inputs) -> Result<Self, ParamError> {
         params.validate()?;
-        let derived = Derived::new(&params);
+        let derived = Arc::new(Derived::new(&params));
+        Ok(Self::start(Arc::new(params), derived, inputs))
+    }
+
+    /// A vehicle of the same (shared) parameters as `self`, restored to a
+    /// state written by [`Vehicle::write_state`], with `inputs` for the
+    /// inputs the state does not carry: what [`Vehicle::new`] and
+    /// [`Vehicle::read_state`] give, without deriving anything again and
+    /// without the initial conditions the state overwrites (the steering's
+    /// state included: `read_state` sets all of it). `self` is left as it is.
+    pub fn restored(
+        &self,
+        inputs: &Inputs,
+        state: &[f64; SERIAL_STATE_LEN],
+    ) -> Result<Self, StepError> {
+        let (params, derived) = (Arc::clone(&self.params), Arc::clone(&self.derived));
+        let mut v = Self::fresh(params, derived, self.steering.clone(), inputs);
+        v.read_state(state)?;
+        Ok(v)
+    }
+
+    /// Whether this vehicle's parameters are `params`, bit for bit (an
+    /// `==` that also tells 0 from -0).
+    pub fn has_params(&self, params: &VehicleParams) -> bool {
+        *self.params == *params
+            && ModelParam::all().all(|p| p.get(&self.params).to_bits() == p.get(params).to_bits())
+    }
+
+    /// [`Vehicle::new`] from checked parameters and what they derive.
+    fn start(params: Arc<VehicleParams>, derived: Arc<Derived>, inputs: &Inputs) -> Self {
         let mut x = State::zeros();
         let v0 = params.sim.initial_speed_m_s;
         x[idx::VX] = v0;
@@ -119,18 +151,9 @@ impl Vehicle {
         let afs = inputs.afs_road_wheel_angle_rad;
         let delta0 = steering.road_wheel_angle_rad() + if afs.is_finite() { afs } else { 0.0 };
         let mut vehicle = Self {
-            steering,
-            params,
-            derived,
-            time_s: 0.0,
             x,
-            firing: FiringState::default(),
-            last_recoil_force_n: 0.0,
-            last_inputs: *inputs,
-            tip_over_time_s: None,
             summary,
-            tyres_now: TyresAtState::default(),
-            checked_inputs: None,
+            ..Self::fresh(params, derived, steering, inputs)
         };
         // The tyres start in their steady state: the lagged slips are the
         // kinematic ones (V_s / V), so the start is the same with and
@@ -141,7 +164,31 @@ impl Vehicle {
             vehicle.x[idx::LAG_LATERAL + i] = tyre_relaxation::steady_slip(vsy, speed);
             vehicle.x[idx::LAG_LONGITUDINAL + i] = tyre_relaxation::steady_slip(vsx, speed);
         }
-        Ok(vehicle)
+        vehicle
+    }
+
+    /// Every field of a vehicle at time 0 before its initial conditions:
+    /// the one list of them, for [`Vehicle::start`] and [`Vehicle::restored`].
+    fn fresh(
+        params: Arc<VehicleParams>,
+        derived: Arc<Derived>,
+        steering: Steering,
+        inputs: &Inputs,
+    ) -> Self {
+        Self {
+            steering,
+            params,
+            derived,
+            time_s: 0.0,
+            x: State::zeros(),
+            firing: FiringState::default(),
+            last_recoil_force_n: 0.0,
+            last_inputs: *inputs,
+            tip_over_time_s: None,
+            summary: RunningSummary::default(),
+            tyres_now: TyresAtState::default(),
+            checked_inputs: None,
+        }
     }
 
     /// The running summary of the run so far.

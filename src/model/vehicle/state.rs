@@ -57,6 +57,12 @@ pub const SERIAL_STATE_LEN: usize =
 pub const NO_TIP_OVER_S: f64 = -1.0;
 
 impl Vehicle {
+    /// Whether a step crossed the tip-over angle (the output `tipped_over`,
+    /// without computing the other outputs).
+    pub fn tipped_over(&self) -> bool {
+        self.tip_over_time_s.is_some()
+    }
+
     /// Writes the complete dynamic state (not the parameters) as
     /// [`SERIAL_STATE_LEN`] f64 values.
     pub fn write_state(&self, out: &mut [f64; SERIAL_STATE_LEN]) {
