@@ -438,6 +438,32 @@ mod tests {
     }
 
     #[test]
+    fn the_size_from_the_layout_is_the_length_written() {
+        let mut d = InstanceData::new();
+        assert_eq!(serialized_len(&d), serialize(&d).len());
+        d.vehicle = Some(d.build_vehicle().unwrap());
+        d.state = ModelState::StepComplete;
+        assert_eq!(serialized_len(&d), serialize(&d).len());
+    }
+
+    #[test]
+    fn deserializing_beside_a_vehicle_of_the_same_or_other_parameters_gives_the_same_data() {
+        let mut d = InstanceData::new();
+        d.vehicle = Some(d.build_vehicle().unwrap());
+        d.state = ModelState::StepComplete;
+        let b = serialize(&d);
+        let same = d.build_vehicle().unwrap();
+        let mut other = InstanceData::new();
+        other.stored.params.ride.sprung_mass_kg += 100.0;
+        let other = other.build_vehicle().unwrap();
+        for like in [None, Some(&same), Some(&other)] {
+            let back = deserialize(&b, like).unwrap();
+            assert_eq!(serialize(&back), b);
+            assert!(back.vehicle.unwrap().has_params(&d.params()));
+        }
+    }
+
+    #[test]
     fn every_single_byte_flip_and_truncation_is_rejected() {
         let mut d = InstanceData::new();
         d.vehicle = Some(d.build_vehicle().unwrap());
@@ -447,6 +473,7 @@ mod tests {
             let mut c = b.clone();
             c[i] ^= 0x5a;
             assert!(deserialize(&c, None).is_err(), "flip at {i}");
+            assert!(deserialize(&c, d.vehicle.as_ref()).is_err(), "flip at {i}");
             assert!(deserialize(&b[..i], None).is_err(), "truncated to {i}");
         }
         assert!(deserialize(&b, None).is_ok());
