@@ -4,7 +4,8 @@ performance tables of docs/performance.md in Markdown, each row naming the comma
 it (run through `benchmarks/run`):
 
   callgrind   benchmarks/callgrind_step.sh        instructions per 1 ms step
-  criterion   cargo bench --bench model           median of one step, of a case
+  criterion   cargo bench --bench model           median of one step, of a case, of
+                                                  Vehicle::new and the FMU state calls
   real time   cargo run --release --example rt_bench
   throughput  benchmarks/throughput.py            native / C / fmpy
   sweep       benchmarks/sweep_throughput.py      cases/s per core
@@ -94,14 +95,20 @@ def callgrind() -> list:
             f"{thousands(rows[('loop', 0.0005)]['instructions_per_step'])} | {cmd} |"]
 
 
-def criterion(quick: bool) -> list:
-    t = ["--measurement-time", "1", "--warm-up-time", "0.5"] if quick else ["--measurement-time", "5"]
-    run(["cargo", "bench", "--bench", "model", "--", *t], "criterion")
+def criterion_medians() -> dict:
+    """The median of every criterion benchmark measured so far, s, by id."""
     medians = {}
     for bench in (target_dir() / "criterion").rglob("new/benchmark.json"):
         bid = json.loads(bench.read_text())["full_id"]
         est = json.loads((bench.parent / "estimates.json").read_text())
         medians[bid] = est["median"]["point_estimate"] * 1e-9
+    return medians
+
+
+def criterion(quick: bool) -> list:
+    t = ["--measurement-time", "1", "--warm-up-time", "0.5"] if quick else ["--measurement-time", "5"]
+    run(["cargo", "bench", "--bench", "model", "--", *t], "criterion")
+    medians = criterion_medians()
     cmd = "`cargo bench --bench model`"
     described = [
         ("step_1ms/straight_60kmh", "one 1 ms step, straight running at 60 km/h"),
@@ -112,7 +119,6 @@ def criterion(quick: bool) -> list:
         ("step_1ms/after_75mm_shot_90deg_reference",
          "the same step with `Evaluation::Reference` (libm, Newton's peak slips)"),
         ("firing_case_5s/60kmh_75mm_90deg", "the paper's 5 s firing case at 1 ms (60 km/h, 75 mm, 90 deg)"),
-        ("vehicle_new", "building a vehicle (`Vehicle::new`: checks, peak-slip tables), once per case"),
     ]
     rows = []
     for bid, what in described:
@@ -124,6 +130,36 @@ def criterion(quick: bool) -> list:
         extra = f" ({5.0 / m:.0f} x real time)" if bid.startswith("firing") else ""
         value = f"{m * 1e3:.2f} ms" if m > 1e-3 else us(m)
         rows.append(f"| {what} | {value}{extra} | {cmd} |")
+    return rows
+
+
+def state_operations() -> list:
+    """The per-case and FMU state rows, from the medians `criterion` measured
+    (`cargo bench --bench model` runs them with the step rows)."""
+    medians = criterion_medians()
+    cmd = "`cargo bench --bench model`"
+    described = [
+        ("vehicle_new/cold",
+         "`Vehicle::new` with its peak-slip tables built and checked (a tyre not seen before in the process)"),
+        ("vehicle_new/cached",
+         "`Vehicle::new` with the tables of a tyre built before (fmi2Reset, the next case of a sweep)"),
+        ("fmu_state/fmi2_get_set", "fmi2GetFMUstate into a state held by the importer + fmi2SetFMUstate"),
+        ("fmu_state/fmi3_get_set", "fmi3GetFMUState + fmi3SetFMUState"),
+        ("fmu_state/fmi2_serialized_size", "fmi2SerializedFMUstateSize (from the layout, nothing written)"),
+        ("fmu_state/fmi2_serialize", "fmi2SerializeFMUstate (with its FNV-1a checksum)"),
+        ("fmu_state/fmi2_deserialize",
+         "fmi2DeSerializeFMUstate into an instance of the same parameters (nothing derived again; every check)"),
+        ("fmu_state/fmi2_deserialize_fresh_instance",
+         "fmi2DeSerializeFMUstate into a fresh instance (the vehicle built once, its tables from the cache)"),
+    ]
+    rows = []
+    for bid, what in described:
+        if bid not in medians:
+            rows.append(f"| {what} | (not measured) | {cmd} |")
+            failures.append(f"criterion {bid}")
+            continue
+        m = medians[bid]
+        rows.append(f"| {what} | {m * 1e9:.0f} ns | {cmd} |" if m < 1e-6 else f"| {what} | {us(m)} | {cmd} |")
     return rows
 
 
@@ -256,6 +292,7 @@ def main() -> int:
     tables = {
         "cg": callgrind(),
         "crit": criterion(a.quick),
+        "states": state_operations(),
         "rt": rt_bench(a.quick),
         "tp": throughput(a.quick),
         "sweep": sweep(a.quick),
@@ -281,6 +318,13 @@ def main() -> int:
         "| what | median | command |",
         "|---|---|---|",
         *tables["crit"],
+        "",
+        "Per case and FMU state operations, criterion medians (the FMU states through the C API in-process, "
+        "0.12 s after a 75 mm shot at 90 deg, 60 km/h):",
+        "",
+        "| what | median | command |",
+        "|---|---|---|",
+        *tables["states"],
         "",
         "Real time, fmi2DoStep in-process (logging off; no heap allocation after initialization, "
         "`tests/no_alloc.rs`):",

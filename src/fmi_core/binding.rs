@@ -12,13 +12,17 @@ pub use crate::fmi_core::variables::{SCHEDULED_SHOT_TIME_S, START_TURRET_BEARING
 use crate::model::gun::Ammunition;
 use crate::model::signals::{input, InputAccess, OutputAccess, OutputSpec};
 use crate::model::{Inputs, Outputs, ParamError, VehicleParams};
+use std::sync::Arc;
 
 /// Parameters and inputs as set by the importer. The ammunition choice and
 /// the custom round are combined into `gun.ammunition` only when the
 /// vehicle is built, so that the custom round is checked only when chosen.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stored {
-    pub params: VehicleParams,
+    /// Shared with the FMU states taken since it last changed (a state
+    /// copies a pointer, not 1.2 kB of parameters); a set copies it first
+    /// if it is shared ([`Arc::make_mut`]).
+    pub params: Arc<VehicleParams>,
     /// The `Ammunition` enumeration value.
     pub round: i32,
     /// `ammunition_number`: 0, or the round that overrides `round`.
@@ -69,7 +73,7 @@ impl Default for Stored {
     /// The start values: the model's defaults.
     fn default() -> Self {
         Stored {
-            params: VehicleParams::default(),
+            params: Arc::default(),
             round: AMMUNITION_KWK42_75MM,
             round_number: 0,
             custom: Ammunition::default(),
@@ -101,7 +105,7 @@ impl Stored {
     /// variable ([`VariableDef::check_value`]); other variables are ignored.
     pub fn set(&mut self, var: &VariableDef, value: f64) {
         match var.binding {
-            Binding::Param(p) => p.set(&mut self.params, value),
+            Binding::Param(p) => p.set(Arc::make_mut(&mut self.params), value),
             // A checked enumeration value is a whole number of the items.
             Binding::Round => self.round = value as i32,
             Binding::RoundNumber => self.round_number = value as i32,
@@ -123,7 +127,7 @@ impl Stored {
 
     /// The model's parameters, with the chosen round.
     pub fn vehicle_params(&self) -> VehicleParams {
-        let mut p = self.params.clone();
+        let mut p = VehicleParams::clone(&self.params);
         let round = if self.round_number != 0 {
             self.round_number
         } else {

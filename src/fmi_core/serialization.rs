@@ -37,6 +37,7 @@ use crate::fmi_core::error::FmiError;
 use crate::fmi_core::instance::InstanceData;
 use crate::fmi_core::state::ModelState;
 use crate::fmi_core::variables::{self, VarType, VARIABLES};
+use crate::model::vehicle::VehicleConfig;
 use crate::model::vehicle::SERIAL_STATE_LEN;
 use crate::model::Vehicle;
 
@@ -350,16 +351,16 @@ fn read_body(r: &mut Reader, fmi3: bool, like: Option<&Vehicle>) -> Result<Insta
         for x in s.iter_mut() {
             *x = r.f64("model state")?;
         }
+        // The parameters' derived constants: the instance's own when they
+        // are the buffer's, else derived once (the tyre tables cached).
         let params = d.params();
-        let vehicle = match like.filter(|v| v.has_params(&params)) {
-            Some(like) => like.restored(d.inputs(), &s),
-            None => {
-                let mut vehicle =
-                    Vehicle::new(params, d.inputs()).map_err(|e| FmiError::from(e).to_string())?;
-                vehicle.read_state(&s).map(|()| vehicle)
-            }
-        }
-        .map_err(|e| format!("model state: {e}"))?;
+        let config = match like.filter(|v| v.has_params(&params)) {
+            Some(like) => like.config(),
+            None => VehicleConfig::new(params).map_err(|e| FmiError::from(e).to_string())?,
+        };
+        let vehicle = config
+            .restored(d.inputs(), &s)
+            .map_err(|e| format!("model state: {e}"))?;
         // The FMI time bookkeeping relies on the vehicle's own clock.
         if vehicle.time_s().to_bits() != model_time.to_bits() {
             return Err(format!(
@@ -454,7 +455,9 @@ mod tests {
         let b = serialize(&d);
         let same = d.build_vehicle().unwrap();
         let mut other = InstanceData::new();
-        other.stored.params.ride.sprung_mass_kg += 100.0;
+        std::sync::Arc::make_mut(&mut other.stored.params)
+            .ride
+            .sprung_mass_kg += 100.0;
         let other = other.build_vehicle().unwrap();
         for like in [None, Some(&same), Some(&other)] {
             let back = deserialize(&b, like).unwrap();

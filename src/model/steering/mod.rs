@@ -280,6 +280,17 @@ impl Steering {
         s
     }
 
+    /// The steering in a state written by [`Steering::state`] (no
+    /// parameters needed: the state is all of it).
+    pub fn from_state(s: &[f64; STEERING_STATE_LEN]) -> Self {
+        let mut st = Self {
+            x: [0.0; N],
+            aux: Aux::default(),
+        };
+        st.set_state(s);
+        st
+    }
+
     /// Restores a state written by [`Steering::state`].
     pub fn set_state(&mut self, s: &[f64; STEERING_STATE_LEN]) {
         self.x.copy_from_slice(&s[..N]);

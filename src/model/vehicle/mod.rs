@@ -44,7 +44,7 @@ pub use summary::RunningSummary;
 
 use crate::model::gun::FiringState;
 use crate::model::params::ParamError;
-use crate::model::steering::Steering;
+use crate::model::steering::{Steering, STEERING_STATE_LEN};
 use crate::model::tyre::TyreLoads4;
 use crate::model::tyre_relaxation;
 use derivative::WheelForces;
@@ -98,30 +98,65 @@ impl TyresAtState {
     }
 }
 
-impl Vehicle {
-    /// A vehicle at static equilibrium, running straight at the initial speed,
-    /// its turret already laid on the commanded bearing of `inputs`.
-    pub fn new(params: VehicleParams, inputs: &Inputs) -> Result<Self, ParamError> {
+/// A vehicle's parameters, checked, and the constants derived from them
+/// (the tyres' peak-slip tables among them), immutable and shared by every
+/// vehicle built from it: building one costs what [`Vehicle::new`] costs
+/// beyond the initial conditions, cloning one a pointer copy.
+#[derive(Clone, Debug)]
+pub struct VehicleConfig {
+    params: Arc<VehicleParams>,
+    derived: Arc<Derived>,
+}
+
+impl VehicleConfig {
+    /// Checks `params` and derives the constants.
+    pub fn new(params: VehicleParams) -> Result<Self, ParamError> {
         params.validate()?;
         let derived = Arc::new(Derived::new(&params));
-        Ok(Self::start(Arc::new(params), derived, inputs))
+        Ok(Self {
+            params: Arc::new(params),
+            derived,
+        })
     }
 
-    /// A vehicle of the same (shared) parameters as `self`, restored to a
-    /// state written by [`Vehicle::write_state`], with `inputs` for the
-    /// inputs the state does not carry: what [`Vehicle::new`] and
-    /// [`Vehicle::read_state`] give, without deriving anything again and
+    /// [`Vehicle::new`] of these parameters.
+    pub fn start(self, inputs: &Inputs) -> Vehicle {
+        Vehicle::start(self, inputs)
+    }
+
+    /// A vehicle of these parameters in a state written by
+    /// [`Vehicle::write_state`], `inputs` giving the inputs the state does
+    /// not carry: what [`Vehicle::new`] then [`Vehicle::read_state`] give,
     /// without the initial conditions the state overwrites (the steering's
-    /// state included: `read_state` sets all of it). `self` is left as it is.
+    /// equilibrium among them). Rejected as `read_state` rejects.
     pub fn restored(
         &self,
         inputs: &Inputs,
         state: &[f64; SERIAL_STATE_LEN],
-    ) -> Result<Self, StepError> {
+    ) -> Result<Vehicle, StepError> {
         let (params, derived) = (Arc::clone(&self.params), Arc::clone(&self.derived));
-        let mut v = Self::fresh(params, derived, self.steering.clone(), inputs);
+        // Any steering state: read_state sets all of it.
+        let steering = Steering::from_state(&[0.0; STEERING_STATE_LEN]);
+        let mut v = Vehicle::fresh(params, derived, steering, inputs);
         v.read_state(state)?;
         Ok(v)
+    }
+}
+
+impl Vehicle {
+    /// A vehicle at static equilibrium, running straight at the initial speed,
+    /// its turret already laid on the commanded bearing of `inputs`.
+    pub fn new(params: VehicleParams, inputs: &Inputs) -> Result<Self, ParamError> {
+        Ok(VehicleConfig::new(params)?.start(inputs))
+    }
+
+    /// Its parameters and what they derive, shared (a pointer copy): what
+    /// [`VehicleConfig::restored`] builds another vehicle of them from.
+    pub fn config(&self) -> VehicleConfig {
+        VehicleConfig {
+            params: Arc::clone(&self.params),
+            derived: Arc::clone(&self.derived),
+        }
     }
 
     /// Whether this vehicle's parameters are `params`, bit for bit (an
@@ -132,7 +167,8 @@ impl Vehicle {
     }
 
     /// [`Vehicle::new`] from checked parameters and what they derive.
-    fn start(params: Arc<VehicleParams>, derived: Arc<Derived>, inputs: &Inputs) -> Self {
+    fn start(config: VehicleConfig, inputs: &Inputs) -> Self {
+        let VehicleConfig { params, derived } = config;
         let mut x = State::zeros();
         let v0 = params.sim.initial_speed_m_s;
         x[idx::VX] = v0;
@@ -168,7 +204,8 @@ impl Vehicle {
     }
 
     /// Every field of a vehicle at time 0 before its initial conditions:
-    /// the one list of them, for [`Vehicle::start`] and [`Vehicle::restored`].
+    /// the one list of them, for [`Vehicle::start`] and
+    /// [`VehicleConfig::restored`].
     fn fresh(
         params: Arc<VehicleParams>,
         derived: Arc<Derived>,
