@@ -6,13 +6,14 @@
 //! One test in its own binary: the resident set is the process's, and
 //! another test running beside it would move it.
 //!
-//! The bound: a state holds the model's state vector and the instance's
-//! values, 13.4 KiB as measured by the audit (30 000 leaked cycles: +401
-//! MB). 10^5 leaked states would add about 1.3 GiB; a leak of even 1 % of
-//! one (134 bytes a cycle) adds 13 MiB. The allowance of 8 MiB over the
-//! resident set after 2 000 warm-up cycles (allocator pools, lazily mapped
-//! pages) is below both, and above the few pages the allocator's own
-//! bookkeeping may move by.
+//! The bound: a state holds the model's dynamic state and the instance's
+//! values (the parameters and what they derive are shared with the
+//! instance), `size_of::<FmuState>()` bytes in one allocation, 2.3 KiB
+//! (13.4 KiB when the audit measured 30 000 leaked cycles: +401 MB).
+//! 10^5 leaked states would add about 220 MiB; a leak of 134 bytes a cycle
+//! adds 13 MiB. The allowance of 8 MiB over the resident set after 2 000
+//! warm-up cycles (allocator pools, lazily mapped pages) is below both, and
+//! above the few pages the allocator's own bookkeeping may move by.
 
 mod fmi_common;
 use fmi_common::*;
@@ -62,6 +63,10 @@ fn stays_flat(api: &str, mut cycle: impl FnMut()) {
 
 #[test]
 fn states_left_to_free_instance_leak_nothing_in_either_api() {
+    let state_b = std::mem::size_of::<armoured_vehicle::fmi_core::fmu_state::FmuState>();
+    println!("one FMU state: {state_b} B");
+    // One leaked state a cycle must be far above the allowance.
+    assert!((CYCLES - WARM_UP) * state_b > 10 * ALLOWANCE_B);
     stays_flat("FMI 2.0", || {
         let f = Fmu::initialized();
         let mut s = null_mut();
