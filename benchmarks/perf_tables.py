@@ -120,16 +120,23 @@ def criterion(quick: bool) -> list:
          "the same step with `Evaluation::Reference` (libm, Newton's peak slips)"),
         ("firing_case_5s/60kmh_75mm_90deg", "the paper's 5 s firing case at 1 ms (60 km/h, 75 mm, 90 deg)"),
     ]
+    def value(bid, m):
+        extra = f" ({5.0 / m:.0f} x real time)" if bid.startswith("firing") else ""
+        return (f"{m * 1e3:.2f} ms" if m > 1e-3 else us(m)) + extra
+
+    return median_rows(described, medians, cmd, value)
+
+
+def median_rows(described: list, medians: dict, cmd: str, value) -> list:
+    """A table row per (benchmark id, description), its median shown by
+    value(id, median); a benchmark not measured is a failure."""
     rows = []
     for bid, what in described:
         if bid not in medians:
             rows.append(f"| {what} | (not measured) | {cmd} |")
             failures.append(f"criterion {bid}")
             continue
-        m = medians[bid]
-        extra = f" ({5.0 / m:.0f} x real time)" if bid.startswith("firing") else ""
-        value = f"{m * 1e3:.2f} ms" if m > 1e-3 else us(m)
-        rows.append(f"| {what} | {value}{extra} | {cmd} |")
+        rows.append(f"| {what} | {value(bid, medians[bid])} | {cmd} |")
     return rows
 
 
@@ -152,15 +159,7 @@ def state_operations() -> list:
         ("fmu_state/fmi2_deserialize_fresh_instance",
          "fmi2DeSerializeFMUstate into a fresh instance (the vehicle built once, its tables from the cache)"),
     ]
-    rows = []
-    for bid, what in described:
-        if bid not in medians:
-            rows.append(f"| {what} | (not measured) | {cmd} |")
-            failures.append(f"criterion {bid}")
-            continue
-        m = medians[bid]
-        rows.append(f"| {what} | {m * 1e9:.0f} ns | {cmd} |" if m < 1e-6 else f"| {what} | {us(m)} | {cmd} |")
-    return rows
+    return median_rows(described, medians, cmd, lambda _, m: f"{m * 1e9:.0f} ns" if m < 1e-6 else us(m))
 
 
 def rt_bench(quick: bool) -> list:

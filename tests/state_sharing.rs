@@ -187,8 +187,8 @@ fn deserialize(f: &Fmu, buf: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     (r, s)
 }
 
-/// An instance after 0.3 s of the test scenario at `speed_m_s`.
-fn running_at(speed_m_s: f64) -> Fmu {
+/// A new instance in Initialization Mode, its experiment from 0 s.
+fn in_initialization_mode() -> Fmu {
     let f = Fmu::new();
     unsafe {
         assert_eq!(
@@ -197,6 +197,12 @@ fn running_at(speed_m_s: f64) -> Fmu {
         );
         assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
     }
+    f
+}
+
+/// An instance after 0.3 s of the test scenario at `speed_m_s`.
+fn running_at(speed_m_s: f64) -> Fmu {
+    let f = in_initialization_mode();
     assert_eq!(f.set_real(vr("initial_speed"), speed_m_s), fmi2OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, fmi2OK);
     f.run(300, 1e-3);
@@ -263,14 +269,7 @@ fn a_state_of_other_parameters_brings_its_parameters_back() {
 
 #[test]
 fn a_state_taken_before_a_parameter_was_set_restores_the_old_value() {
-    let f = Fmu::new();
-    unsafe {
-        assert_eq!(
-            fmi2SetupExperiment(f.c, fmi2False, 0.0, 0.0, fmi2False, 0.0),
-            fmi2OK
-        );
-        assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
-    }
+    let f = in_initialization_mode();
     let s = get_state(&f);
     assert_eq!(f.set_real(vr("sprung_mass"), 5_000.0), fmi2OK);
     assert_eq!(unsafe { fmi2SetFMUstate(f.c, s) }, fmi2OK);
