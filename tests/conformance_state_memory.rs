@@ -4,7 +4,8 @@
 //! FreeInstance per standard leave the resident set flat.
 //!
 //! One test in its own binary: the resident set is the process's, and
-//! another test running beside it would move it.
+//! another test running beside it would move it (as it would the count of
+//! instances, with whose last one the shared peak-slip tables are freed).
 //!
 //! The bound: a state holds the model's dynamic state and the instance's
 //! values (the parameters and what they derive are shared with the
@@ -19,6 +20,7 @@ mod fmi_common;
 use fmi_common::*;
 
 use armoured_vehicle::fmi3::api as f3;
+use armoured_vehicle::model::tyre::fast::peak_slip_cache_len;
 use std::ptr::null_mut;
 
 const CYCLES: usize = 100_000;
@@ -82,4 +84,10 @@ fn states_left_to_free_instance_leak_nothing_in_either_api() {
         assert!(!s.is_null());
         drop(f); // fmi3FreeInstance
     });
+    // The tables the instances shared go with the last of them: an
+    // importer that unloads the FMU next leaves nothing allocated.
+    let f = Fmu::initialized();
+    assert!(peak_slip_cache_len() >= 1);
+    drop(f);
+    assert_eq!(peak_slip_cache_len(), 0);
 }

@@ -41,6 +41,8 @@ fn force_bits(tyre: &Tyre) -> Vec<u64> {
 
 #[test]
 fn cached_tables_give_the_bits_of_tables_built_anew() {
+    // An instance alive: the FMI layer empties the cache with the last one.
+    let _alive = Fmu::new();
     for p in [TyreParams::default(), TyreParams::sae_870421()] {
         let fresh = Tyre::new_uncached(&p);
         let cached = Tyre::new(&p);
@@ -57,6 +59,8 @@ fn cached_tables_give_the_bits_of_tables_built_anew() {
 
 #[test]
 fn only_what_the_tables_depend_on_selects_them() {
+    // An instance alive: the FMI layer empties the cache with the last one.
+    let _alive = Fmu::new();
     let base = TyreParams::default();
     let tyre = Tyre::new(&base);
     // Friction, stiffness and trail scales and the rated load scale the
@@ -88,6 +92,8 @@ fn only_what_the_tables_depend_on_selects_them() {
 
 #[test]
 fn the_cache_never_holds_more_than_its_capacity() {
+    // An instance alive: the FMI layer empties the cache with the last one.
+    let _alive = Fmu::new();
     for k in 0..PEAK_SLIP_CACHE_CAPACITY + 8 {
         let p = TyreParams {
             max_fit_load_kn: 6.0 + 0.01 * k as f64,

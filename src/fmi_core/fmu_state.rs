@@ -15,6 +15,7 @@ use std::sync::Mutex;
 
 use crate::fmi_core::error::FmiError;
 use crate::fmi_core::instance::InstanceData;
+use crate::model::Vehicle;
 
 /// Magic of an [`FmuState`], distinct from the instances'.
 pub const FMU_STATE_MAGIC: u64 = 0x4156_4653_5441_5431; // "AVFSTAT1"
@@ -66,10 +67,23 @@ impl Drop for FmuState {
 
 /// The FMU states an instance allocated and the importer has not freed.
 /// A mutex, as a state may be freed through another instance, which may
-/// run in another thread.
-#[derive(Debug, Default)]
+/// run in another thread. Every instance of either standard has exactly
+/// one, from instantiation to FreeInstance: it also counts the instances.
+#[derive(Debug)]
 pub struct OwnedStates {
     states: Mutex<Vec<usize>>,
+}
+
+/// Instances alive in the process, both standards.
+static INSTANCES: AtomicUsize = AtomicUsize::new(0);
+
+impl Default for OwnedStates {
+    fn default() -> Self {
+        INSTANCES.fetch_add(1, Ordering::Relaxed);
+        OwnedStates {
+            states: Mutex::default(),
+        }
+    }
 }
 
 impl OwnedStates {
@@ -80,8 +94,14 @@ impl OwnedStates {
 }
 
 impl Drop for OwnedStates {
-    /// FreeInstance: the states the importer did not free go with it.
+    /// FreeInstance: the states the importer did not free go with it; with
+    /// the last instance, the model's caches shared between instances (an
+    /// importer that unloads the FMU next would otherwise leave them
+    /// allocated behind a library that is gone, once per load).
     fn drop(&mut self) {
+        if INSTANCES.fetch_sub(1, Ordering::AcqRel) == 1 {
+            Vehicle::clear_shared_caches();
+        }
         for addr in self.list().drain(..) {
             let st = addr as *mut FmuState;
             // SAFETY: every address in the list is a live Box<FmuState>

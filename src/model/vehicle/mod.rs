@@ -150,6 +150,14 @@ impl Vehicle {
         Ok(VehicleConfig::new(params)?.start(inputs))
     }
 
+    /// Empties the process-wide caches of constants derived from
+    /// parameters (the tyres' peak-slip tables): vehicles alive keep
+    /// theirs, the next ones build them again. For a library about to be
+    /// unloaded, and for benchmarks of a cold construction.
+    pub fn clear_shared_caches() {
+        crate::model::tyre::fast::clear_peak_slip_cache();
+    }
+
     /// Its parameters and what they derive, shared (a pointer copy): what
     /// [`VehicleConfig::restored`] builds another vehicle of them from.
     pub fn config(&self) -> VehicleConfig {
