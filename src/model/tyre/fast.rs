@@ -5,7 +5,7 @@
 //!
 //! The tables depend on two coefficient sets and the fitted load range
 //! only, and cost about 160 us to build and check: they are built once per
-//! distinct set and shared ([`PeakSlipTables`], a small process-wide cache),
+//! distinct set and shared (`PeakSlipTables`, a small process-wide cache),
 //! so that a reset, a re-initialization or a deserialization with the same
 //! tyre pays a look-up, not the build.
 
