@@ -462,7 +462,12 @@ mod tests {
         for like in [None, Some(&same), Some(&other)] {
             let back = deserialize(&b, like).unwrap();
             assert_eq!(serialize(&back), b);
-            assert!(back.vehicle.unwrap().has_params(&d.params()));
+            let restored = back.vehicle.unwrap();
+            assert!(restored.has_params(&d.params()));
+            // Built from the instance's vehicle only when its parameters
+            // are the buffer's.
+            let shared = like.is_some_and(|v| restored.shares_config_with(v));
+            assert_eq!(shared, like.is_some_and(|v| std::ptr::eq(v, &same)));
         }
     }
 

@@ -167,6 +167,12 @@ impl Vehicle {
         }
     }
 
+    /// Whether this vehicle and `other` share one [`VehicleConfig`] (one
+    /// was built from the other's, not merely from equal parameters).
+    pub fn shares_config_with(&self, other: &Vehicle) -> bool {
+        Arc::ptr_eq(&self.params, &other.params) && Arc::ptr_eq(&self.derived, &other.derived)
+    }
+
     /// Whether this vehicle's parameters are `params`, bit for bit (an
     /// `==` that also tells 0 from -0).
     pub fn has_params(&self, params: &VehicleParams) -> bool {
