@@ -2,7 +2,8 @@
 //! the fixed-step integration, split by concern:
 //!
 //! * this file: [`Vehicle`], its construction at static equilibrium and its
-//!   accessors;
+//!   accessors, and [`VehicleConfig`], the checked parameters and their
+//!   derived constants that vehicles (and FMU states) share;
 //! * `params.rs`: [`VehicleParams`], [`SimParams`] and the registry of every
 //!   parameter ([`ModelParam`]);
 //! * `derivative.rs`: the derivative as a short sequence in the paper's
