@@ -2,7 +2,8 @@
 //! the fixed-step integration, split by concern:
 //!
 //! * this file: [`Vehicle`], its construction at static equilibrium and its
-//!   accessors;
+//!   accessors, and [`VehicleConfig`], the checked parameters and their
+//!   derived constants that vehicles (and FMU states) share;
 //! * `params.rs`: [`VehicleParams`], [`SimParams`] and the registry of every
 //!   parameter ([`ModelParam`]);
 //! * `derivative.rs`: the derivative as a short sequence in the paper's
@@ -45,17 +46,20 @@ pub use summary::RunningSummary;
 use crate::model::ground::Ground;
 use crate::model::gun::FiringState;
 use crate::model::params::ParamError;
-use crate::model::steering::Steering;
+use crate::model::steering::{Steering, STEERING_STATE_LEN};
 use crate::model::tyre::TyreLoads4;
 use crate::model::tyre_relaxation;
 use derivative::WheelForces;
 use derived::Derived;
+use std::sync::Arc;
 
-/// The vehicle: parameters and the complete dynamic state.
+/// The vehicle: parameters and the complete dynamic state. The parameters
+/// and what is derived from them are immutable and shared ([`Arc`]): a
+/// clone (an FMU state) copies the dynamic state only.
 #[derive(Clone, Debug)]
 pub struct Vehicle {
-    params: VehicleParams,
-    derived: Derived,
+    params: Arc<VehicleParams>,
+    derived: Arc<Derived>,
     time_s: f64,
     x: State,
     steering: Steering,
@@ -99,12 +103,91 @@ impl TyresAtState {
     }
 }
 
+/// A vehicle's parameters, checked, and the constants derived from them
+/// (the tyres' peak-slip tables among them), immutable and shared by every
+/// vehicle built from it: building one costs what [`Vehicle::new`] costs
+/// beyond the initial conditions, cloning one a pointer copy.
+#[derive(Clone, Debug)]
+pub struct VehicleConfig {
+    params: Arc<VehicleParams>,
+    derived: Arc<Derived>,
+}
+
+impl VehicleConfig {
+    /// Checks `params` and derives the constants.
+    pub fn new(params: VehicleParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let derived = Arc::new(Derived::new(&params));
+        Ok(Self {
+            params: Arc::new(params),
+            derived,
+        })
+    }
+
+    /// [`Vehicle::new`] of these parameters.
+    pub fn start(self, inputs: &Inputs) -> Vehicle {
+        Vehicle::start(self, inputs)
+    }
+
+    /// A vehicle of these parameters in a state written by
+    /// [`Vehicle::write_state`], `inputs` giving the inputs the state does
+    /// not carry: what [`Vehicle::new`] then [`Vehicle::read_state`] give,
+    /// without the initial conditions the state overwrites (the steering's
+    /// equilibrium among them). Rejected as `read_state` rejects.
+    pub fn restored(
+        &self,
+        inputs: &Inputs,
+        state: &[f64; SERIAL_STATE_LEN],
+    ) -> Result<Vehicle, StepError> {
+        let (params, derived) = (Arc::clone(&self.params), Arc::clone(&self.derived));
+        // Any steering state: read_state sets all of it.
+        let steering = Steering::from_state(&[0.0; STEERING_STATE_LEN]);
+        let mut v = Vehicle::fresh(params, derived, steering, inputs);
+        v.read_state(state)?;
+        Ok(v)
+    }
+}
+
 impl Vehicle {
     /// A vehicle at static equilibrium, running straight at the initial speed,
     /// its turret already laid on the commanded bearing of `inputs`.
     pub fn new(params: VehicleParams, inputs: &Inputs) -> Result<Self, ParamError> {
-        params.validate()?;
-        let derived = Derived::new(&params);
+        Ok(VehicleConfig::new(params)?.start(inputs))
+    }
+
+    /// Empties the process-wide caches of constants derived from
+    /// parameters (the tyres' peak-slip tables): vehicles alive keep
+    /// theirs, the next ones build them again. For a library about to be
+    /// unloaded, and for benchmarks of a cold construction.
+    pub fn clear_shared_caches() {
+        crate::model::tyre::fast::clear_peak_slip_cache();
+    }
+
+    /// Its parameters and what they derive, shared (a pointer copy): what
+    /// [`VehicleConfig::restored`] builds another vehicle of them from.
+    pub fn config(&self) -> VehicleConfig {
+        VehicleConfig {
+            params: Arc::clone(&self.params),
+            derived: Arc::clone(&self.derived),
+        }
+    }
+
+    /// Whether this vehicle and `other` share one [`VehicleConfig`] (one
+    /// was built from the other's, not merely from equal parameters).
+    pub fn shares_config_with(&self, other: &Vehicle) -> bool {
+        Arc::ptr_eq(&self.params, &other.params) && Arc::ptr_eq(&self.derived, &other.derived)
+    }
+
+    /// Whether this vehicle's parameters are `params`, bit for bit (an
+    /// `==` that also tells 0 from -0).
+    pub fn has_params(&self, params: &VehicleParams) -> bool {
+        *self.params == *params
+            && ModelParam::all().all(|p| p.get(&self.params).to_bits() == p.get(params).to_bits())
+    }
+
+    /// [`Vehicle::new`] from checked parameters and what they derive.
+    fn start(config: VehicleConfig, inputs: &Inputs) -> Self {
+        let VehicleConfig { params, derived } = config;
         let mut x = State::zeros();
         let v0 = params.sim.initial_speed_m_s;
         x[idx::VX] = v0;
@@ -128,19 +211,9 @@ impl Vehicle {
         let afs = inputs.afs_road_wheel_angle_rad;
         let delta0 = steering.road_wheel_angle_rad() + if afs.is_finite() { afs } else { 0.0 };
         let mut vehicle = Self {
-            steering,
-            params,
-            derived,
-            time_s: 0.0,
             x,
-            firing: FiringState::default(),
-            last_recoil_force_n: 0.0,
-            last_inputs: *inputs,
-            tip_over_time_s: None,
             summary,
-            tyres_now: TyresAtState::default(),
-            checked_inputs: None,
-            ground: Ground::default(),
+            ..Self::fresh(params, derived, steering, inputs)
         };
         // The tyres start in their steady state: the lagged slips are the
         // kinematic ones (V_s / V), so the start is the same with and
@@ -151,7 +224,33 @@ impl Vehicle {
             vehicle.x[idx::LAG_LATERAL + i] = tyre_relaxation::steady_slip(vsy, speed);
             vehicle.x[idx::LAG_LONGITUDINAL + i] = tyre_relaxation::steady_slip(vsx, speed);
         }
-        Ok(vehicle)
+        vehicle
+    }
+
+    /// Every field of a vehicle at time 0 before its initial conditions:
+    /// the one list of them, for [`Vehicle::start`] and
+    /// [`VehicleConfig::restored`].
+    fn fresh(
+        params: Arc<VehicleParams>,
+        derived: Arc<Derived>,
+        steering: Steering,
+        inputs: &Inputs,
+    ) -> Self {
+        Self {
+            steering,
+            params,
+            derived,
+            time_s: 0.0,
+            x: State::zeros(),
+            firing: FiringState::default(),
+            last_recoil_force_n: 0.0,
+            last_inputs: *inputs,
+            tip_over_time_s: None,
+            summary: RunningSummary::default(),
+            tyres_now: TyresAtState::default(),
+            checked_inputs: None,
+            ground: Ground::default(),
+        }
     }
 
     /// The running summary of the run so far.
