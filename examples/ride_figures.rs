@@ -45,8 +45,7 @@ fn main() {
         deg_per_g(rigid_suspension.roll_gradient_rad_per_m_s2(rw))
     );
     let (lift, axle) = r.lift_off_lateral_acceleration_m_s2(rw);
-    let h_total =
-        (r.sprung_mass_kg * r.cg_height_m + 4.0 * r.wheel_mass_kg * rw) / r.total_mass_kg();
+    let h_total = r.whole_cg_height_m(rw);
     println!(
         "first wheel lifts (quasi-static, with compliance) at {:.3} g, {} axle; static stability factor t/2h = {:.3} (h = {:.3} m)",
         lift / GRAVITY_M_S2,

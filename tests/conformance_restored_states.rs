@@ -1,8 +1,9 @@
 //! Restored FMU states are checked against what the model can reach
 //! (issue 26): serialized states with a valid checksum but impossible
 //! physics are refused by both APIs with a reason that names the quantity,
-//! and valid states saved at many times of the paper's eight firing cases
-//! are accepted and continue bit for bit.
+//! and valid states (one during a recoil pulse, and states saved at many
+//! times of the paper's eight firing cases) are accepted and continue, the
+//! paper cases bit for bit.
 //!
 //! The crafted states are made black-box from real ones: the serialized
 //! format (docs/hardening.md) ends with the model's state vector (k f64
@@ -15,6 +16,7 @@ mod fmi_common;
 use fmi_common::*;
 
 use armoured_vehicle::fmi3::api as f3;
+use armoured_vehicle::model::vehicle::idx;
 use armoured_vehicle::study::paper_cases;
 use std::ptr::null_mut;
 
@@ -159,6 +161,11 @@ const AFS_RAD: f64 = 0.123_456_789;
 const BEARING_RAD: f64 = 1.234_567_891;
 const BRAKE_NM: f64 = 321.987_654;
 
+/// The running summary's six values (peak |yaw rate|, peak |yaw angle|,
+/// peak |roll angle|, smallest normal load, lift-off duration, first
+/// lift-off time) stand just before the tip-over time.
+const SUMMARY_LEN: usize = 6;
+
 struct Base {
     ser: Serialized,
     time_s: f64,
@@ -194,6 +201,14 @@ fn base() -> Base {
         };
         slot.insert(out, at);
     }
+    // Two slots by the state layout (`Vehicle::write_state`: the model
+    // time, the state vector, ..., the running summary, the tip-over time):
+    // no output gives a hub's displacement, and the smallest load of the
+    // run may be 0 like the summary's lift-off values after it.
+    slot.insert("wheel_z_rl", 1 + idx::WHEEL_Z + 2);
+    let min_load_at = ser.len - 1 - SUMMARY_LEN + 3;
+    assert_eq!(ser.get(min_load_at), f.real(vr("min_normal_load")));
+    slot.insert("min_normal_load", min_load_at);
     slot.insert("afs", ser.find(AFS_RAD, "the AFS input"));
     slot.insert("bearing", ser.find(BEARING_RAD, "the bearing input"));
     slot.insert("brake", ser.find(BRAKE_NM, "the brake input"));
@@ -234,6 +249,8 @@ fn crafted(b: &Base) -> Vec<Case> {
             "peak_roll" => &["peak", "roll", "summary"],
             "peak_yaw" => &["peak", "yaw", "summary"],
             "time" => &["time"],
+            "wheel" => &["wheel", "vertical"],
+            "min_load" => &["normal load", "smallest"],
             _ => &["finite", "nan", "roll"],
         }
     };
@@ -331,6 +348,11 @@ fn crafted(b: &Base) -> Vec<Case> {
             words("tip"),
         ),
         (
+            "tip-over 10 ms in the past, stepping on",
+            vec![("tip_over_time", t - 0.01)],
+            words("tip"),
+        ),
+        (
             "tip-over in the future",
             vec![("tip_over_time", t + 1.0)],
             words("tip"),
@@ -361,7 +383,38 @@ fn crafted(b: &Base) -> Vec<Case> {
             words("time"),
         ),
         ("roll NaN", vec![("roll_angle", f64::NAN)], words("nan")),
+        (
+            "a hub 3 m below its static height",
+            vec![("wheel_z_rl", -3.0)],
+            words("wheel"),
+        ),
+        (
+            "smallest normal load of the run above the present",
+            vec![("min_normal_load", 1e9)],
+            words("min_load"),
+        ),
     ]
+}
+
+/// The exact words (quantity, and value where it is given) with which the
+/// refusal of some of the cases names what it refused.
+fn exact_reason(what: &str) -> Option<&'static str> {
+    Some(match what {
+        "roll 3.1 rad, no tip-over recorded" => "roll angle (rad) = 3.1",
+        "pitch -1.5 rad" => "pitch angle (rad)",
+        "vx 300 m/s" => "longitudinal speed vx (m/s) = 300",
+        "vy -200 m/s" => "lateral speed vy (m/s)",
+        "heave +50 m" => "heave (m) = 50",
+        "a hub 3 m below its static height" => "wheel vertical displacement",
+        "a pulse starting 1 s in the future" => "recoil pulse start (s)",
+        "road_wheel_angle input 4.99 rad" => "road wheel angle (rad)",
+        "smallest normal load of the run above the present" => "smallest normal load of the run",
+        "peak roll below the roll" => "peak |roll angle| (rad)",
+        "tip-over 10 ms in the past, stepping on" => {
+            "a tip-over is recorded, in state StepComplete"
+        }
+        _ => return None,
+    })
 }
 
 fn craft(b: &Base, edits: &[(&str, f64)]) -> Vec<u8> {
@@ -384,7 +437,8 @@ fn the_base_state_restores_in_both_apis() {
 fn impossible_states_are_refused_by_both_apis_naming_the_quantity() {
     let b = base();
     let cases = crafted(&b);
-    assert_eq!(cases.len(), 27);
+    assert_eq!(cases.len(), 30);
+    let apis = 2 * cases.len();
     let mut wrong = Vec::new();
     for (what, edits, words) in cases {
         let bytes = craft(&b, &edits);
@@ -401,19 +455,35 @@ fn impossible_states_are_refused_by_both_apis_naming_the_quantity() {
                             "{api}: {what}: refused as {m:?}, naming none of {words:?}"
                         ));
                     }
+                    if let Some(exact) = exact_reason(what) {
+                        if !m.contains(exact) {
+                            wrong
+                                .push(format!("{api}: {what}: refused as {m:?}, not as {exact:?}"));
+                        }
+                    }
                 }
             }
         }
     }
     assert!(
         wrong.is_empty(),
-        "{} of 54:\n{}",
+        "{} of {apis}:\n{}",
         wrong.len(),
         wrong.join("\n")
     );
 }
 
 // ------------------------------------------------- valid states continue
+
+/// A state taken 20 ms into the recoil pulse of a broadside shot (the
+/// harness's `after_a_shot`) restores in both APIs and steps on.
+#[test]
+fn a_valid_state_during_the_recoil_pulse_restores_in_both_apis_and_steps_on() {
+    let bytes = serialize2(&after_a_shot());
+    let g = restore2(&bytes).unwrap_or_else(|m| panic!("FMI 2.0 refused: {m}"));
+    assert_eq!(g.step(g.time(), 1e-3), fmi2OK, "{:?}", g.records());
+    restore3(&bytes).unwrap_or_else(|m| panic!("FMI 3.0 refused: {m}"));
+}
 
 /// The paper's eight cases through the FMI 2.0 API (the FMU's own shot at
 /// `scheduled_shot_time`, no steering): states saved every 0.25 s from 0

@@ -1,12 +1,16 @@
 //! Whether a vehicle state restored from bytes (an FMU state, a checkpoint)
 //! is one the model can reach by stepping: a buffer with a valid checksum
-//! may still hold a roll past the tip-over angle with no tip-over recorded,
+//! may still hold a centre of gravity past the contact line with no
+//! tip-over recorded,
 //! a speed no drive train gives, a shot that starts in the future or
 //! extremes smaller than the present values. [`Vehicle::check_reachable`]
 //! names the first such quantity.
 //!
-//! The bounds are the model's own: the static tip-over angles of the rigid
-//! vehicle, the declared range of the initial speed (for the body and for
+//! The bounds are the model's own: the step's tip-over criterion (the
+//! gravity levers about the contact lines, [`Vehicle::stability`], with a
+//! roll or pitch of 90 deg as the end of the upright hull it describes),
+//! the travel stops short of solid for the body's attitude over its
+//! wheels, the declared range of the initial speed (for the body and for
 //! each wheel's rolling speed), the track width for the vertical motions
 //! about static equilibrium (a larger one would tip the hull first), a
 //! steer angle of 45 deg (beyond any lock; the AFS input adds at most its
@@ -14,6 +18,7 @@
 //! state stores, the firing memory (a shot start needs a shot fired), and
 //! the running summary's definitions.
 
+use crate::model::rollover::STOP_SOLID_COMPRESSION_M;
 use crate::model::signals::INPUTS;
 use crate::model::vehicle::{idx, Vehicle};
 
@@ -33,6 +38,9 @@ impl std::fmt::Display for Unreachable {
 
 /// A steer angle no steering system of the model reaches, rad (45 deg).
 const MAX_ROAD_WHEEL_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_4;
+/// The largest body roll or pitch of a hull standing on its wheels, rad
+/// (90 deg: see [`Vehicle::check_reachable`]).
+const MAX_UPRIGHT_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_2;
 /// Margin on the declared speed range: the drive torque may push the
 /// vehicle somewhat past the fastest start speed, never by half of it.
 const SPEED_MARGIN: f64 = 1.5;
@@ -53,33 +61,44 @@ impl Vehicle {
         let o = self.outputs();
         let t = self.time_s();
         let snap = 1e-9 * p.sim.step_s;
-        // The static tip-over angles: the resultant of the weight through
-        // the centre of mass (sprung body and wheels) over the track or
-        // the wheelbase part.
-        let r = &p.ride;
-        let cg_height_m = (r.sprung_mass_kg * r.cg_height_m
-            + 4.0 * r.wheel_mass_kg * p.handling.tyre_radius_m)
-            / self.total_mass_kg();
-        let roll_limit = (0.5 * r.track_width_m / cg_height_m).atan();
-        let pitch_limit = if x[idx::PITCH] > 0.0 {
-            (r.cg_to_front_axle_m / cg_height_m).atan()
-        } else {
-            (r.cg_to_rear_axle_m / cg_height_m).atan()
-        };
         if !o.tipped_over {
-            if x[idx::ROLL].abs() > roll_limit {
+            // The step's own criterion (its tip-over test, through the same
+            // derived geometry): a state whose whole centre of gravity is
+            // on or past the line of the outer contact points was the end
+            // of a run, so it must carry a tip-over.
+            let (lever_m, edge) = self.stability().margin();
+            if lever_m <= 0.0 {
+                let (quantity, value) = if edge.is_roll() {
+                    ("roll angle (rad)", x[idx::ROLL])
+                } else {
+                    ("pitch angle (rad)", x[idx::PITCH])
+                };
                 return refuse(
-                    "roll angle (rad)",
-                    x[idx::ROLL],
-                    format!("beyond the static tip-over angle {roll_limit:.4} rad with no tip-over recorded"),
+                    quantity,
+                    value,
+                    format!(
+                        "the centre of gravity is {:.4} m past the contact line ({}) with no tip-over recorded",
+                        -lever_m,
+                        edge.name()
+                    ),
                 );
             }
-            if x[idx::PITCH].abs() > pitch_limit {
-                return refuse(
-                    "pitch angle (rad)",
-                    x[idx::PITCH],
-                    format!("beyond the static tip-over angle {pitch_limit:.4} rad with no tip-over recorded"),
-                );
+            // The lever test sees the angles through their sines, which
+            // fall again past 90 deg: a hull on its side or upside down
+            // (its side below the road, its wheels in the air) can show
+            // positive levers. Stepping never gets there without crossing
+            // the contact line first.
+            for (quantity, angle) in [
+                ("roll angle (rad)", x[idx::ROLL]),
+                ("pitch angle (rad)", x[idx::PITCH]),
+            ] {
+                if angle.abs() >= MAX_UPRIGHT_ANGLE_RAD {
+                    return refuse(
+                        quantity,
+                        angle,
+                        "at or past 90 deg, a hull on its side, with no tip-over recorded".into(),
+                    );
+                }
             }
         } else if o.tip_over_time_s > t + p.sim.step_s {
             return refuse(
@@ -133,7 +152,7 @@ impl Vehicle {
         }
         // A lifted wheel travels (0.56 m after a heavy broadside shot), but
         // a vertical motion as large as the track would tip the hull first.
-        let travel = r.track_width_m;
+        let travel = p.ride.track_width_m;
         if x[idx::HEAVE].abs() > travel {
             return refuse(
                 "heave (m)",
@@ -150,6 +169,32 @@ impl Vehicle {
                     format!("more than the track width ({travel} m) from static equilibrium"),
                 );
             }
+        }
+        // The stops hold each corner's travel short of solid
+        // (STOP_SOLID_COMPRESSION_M; tests/rollover.rs shows that no case
+        // gets there): a body rolled or pitched far from its axles is not
+        // a state of the model. Named a roll when the corner's travel
+        // differs more from the other side's than from the other axle's.
+        let travel_m = self.suspension_travel_m();
+        for (k, &travel) in travel_m.iter().enumerate() {
+            if p.limits.stop_compression_m(travel) < STOP_SOLID_COMPRESSION_M {
+                continue;
+            }
+            let across = (travel - travel_m[k ^ 1]).abs();
+            let along = (travel - travel_m[k ^ 2]).abs();
+            let (quantity, value) = if across >= along {
+                ("roll angle (rad)", x[idx::ROLL])
+            } else {
+                ("pitch angle (rad)", x[idx::PITCH])
+            };
+            return refuse(
+                quantity,
+                value,
+                format!(
+                    "the suspension of wheel {} would travel {travel:.3} m, its stop compressed past solid ({STOP_SOLID_COMPRESSION_M} m)",
+                    ["FL", "FR", "RL", "RR"][k]
+                ),
+            );
         }
         if o.road_wheel_angle_rad.abs() > MAX_ROAD_WHEEL_ANGLE_RAD {
             return refuse(
@@ -234,6 +279,7 @@ impl Vehicle {
 mod tests {
     use super::*;
     use crate::model::steering::STEERING_STATE_LEN;
+    use crate::model::vehicle::StepError;
     use crate::model::vehicle::SERIAL_STATE_LEN;
     use crate::model::{Inputs, VehicleParams};
 
@@ -281,6 +327,77 @@ mod tests {
     fn a_shot_start_needs_a_shot_fired_and_the_reverse() {
         assert_eq!(refused(|s| s[FIRING] = 0.1).quantity, "last shot start (s)");
         assert_eq!(refused(|s| s[FIRING + 1] = 2.0).quantity, "shots fired");
+    }
+
+    /// A held broadside burst until the step that tips the vehicle over:
+    /// the vehicle (the tip-over recorded, the state of the last good step
+    /// kept) and that last good state, as written before the crossing step.
+    fn burst_to_tip_over(u: &Inputs) -> (Vehicle, [f64; SERIAL_STATE_LEN]) {
+        let mut v = Vehicle::new(VehicleParams::default(), u).unwrap();
+        let mut s = [0.0; SERIAL_STATE_LEN];
+        loop {
+            v.write_state(&mut s);
+            match v.advance_to(v.time_s() + 1e-3, u) {
+                Ok(()) => assert!(v.time_s() < 5.0, "the burst must turn the vehicle over"),
+                Err(StepError::RolledOver { .. }) => return (v, s),
+                Err(e) => panic!("{e:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn states_either_side_of_the_contact_line_follow_the_steps_tip_over_criterion() {
+        let u = Inputs {
+            turret_bearing_rad: std::f64::consts::FRAC_PI_2,
+            fire_trigger: true,
+            ..Default::default()
+        };
+        let (tipped, last) = burst_to_tip_over(&u);
+        assert_eq!(tipped.check_reachable(), Ok(()));
+        let restored = |s: &[f64; SERIAL_STATE_LEN]| {
+            let mut v = Vehicle::new(VehicleParams::default(), &u).unwrap();
+            v.read_state(s).unwrap();
+            v
+        };
+        // The last state the step accepted, without the tip-over record:
+        // positive levers, reachable.
+        let (lever_m, edge) = restored(&last).stability().margin();
+        assert!(lever_m > 0.0, "{lever_m}");
+        assert!(edge.is_roll(), "{edge:?}");
+        assert_eq!(restored(&last).check_reachable(), Ok(()));
+        // The wheels' displacements scaled by 1 + s tilt the axles further:
+        // bisect s to the state where the lever reaches zero.
+        let scaled = |s: f64| {
+            let mut b = last;
+            for k in 0..4 {
+                b[1 + idx::WHEEL_Z + k] *= 1.0 + s;
+            }
+            restored(&b)
+        };
+        let margin = |s: f64| scaled(s).stability().margin().0;
+        let (mut inside, mut outside) = (0.0, 0.01);
+        while margin(outside) > 0.0 {
+            outside *= 2.0;
+            assert!(
+                outside < 100.0,
+                "scaling the wheel displacements never tips"
+            );
+        }
+        for _ in 0..80 {
+            let mid = 0.5 * (inside + outside);
+            if margin(mid) > 0.0 {
+                inside = mid;
+            } else {
+                outside = mid;
+            }
+        }
+        assert!(margin(inside) > 0.0 && margin(outside) <= 0.0);
+        assert!(margin(inside) < 1e-9, "{}", margin(inside));
+        assert_eq!(scaled(inside).check_reachable(), Ok(()));
+        let refused = scaled(outside).check_reachable().unwrap_err();
+        assert_eq!(refused.quantity, "roll angle (rad)");
+        assert!(refused.why.contains(edge.name()), "{refused}");
+        assert_eq!(scaled(outside).stability().margin().1, edge);
     }
 
     #[test]

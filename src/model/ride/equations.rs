@@ -125,6 +125,25 @@ pub fn axle_rolls(
     (a, rate)
 }
 
+/// The suspension travel of corner `i` from its static position, m (+
+/// towards bump): the hub's displacement `wheel_z_m` less the body point's
+/// (x_i, y_i, 0) height above its static one,
+/// z_b + y_i sin phi cos theta - x_i sin theta (`sin_roll`, `cos_pitch`,
+/// `sin_pitch`).
+#[inline(always)]
+pub fn suspension_travel_m(
+    c: &RideConstants,
+    i: usize,
+    heave_m: f64,
+    sin_roll: f64,
+    cos_pitch: f64,
+    sin_pitch: f64,
+    wheel_z_m: f64,
+) -> f64 {
+    let corner_z = heave_m + c.wheel_y_m[i] * sin_roll * cos_pitch - c.wheel_x_m[i] * sin_pitch;
+    wheel_z_m - corner_z
+}
+
 /// The spring and damper forces F_s + F_d of eqs. 1-5 at each corner, N (+
 /// pushing the body up and the wheel down), with the travel stops. The
 /// spring acts vertically between the wheel's hub and the body point
@@ -145,10 +164,9 @@ pub fn suspension_forces_n(
     let (roll_rate, pitch_rate) = (body.roll_rate_rad_s, body.pitch_rate_rad_s);
     std::array::from_fn(|i| {
         let (xi, yi) = (c.wheel_x_m[i], c.wheel_y_m[i]);
-        let corner_z = body.heave_m + yi * sr * cp - xi * sp;
         let corner_zd = body.heave_rate_m_s + yi * (cr * cp * roll_rate - sr * sp * pitch_rate)
             - xi * cp * pitch_rate;
-        let travel = wheel_z_m[i] - corner_z;
+        let travel = suspension_travel_m(c, i, body.heave_m, sr, cp, sp, wheel_z_m[i]);
         c.static_spring_n[i]
             + r.suspension_stiffness_n_m * travel
             + r.suspension_damping_n_s_m * (wheel_z_rate_m_s[i] - corner_zd)

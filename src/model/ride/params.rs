@@ -105,6 +105,14 @@ impl RideParams {
         self.sprung_mass_kg + 4.0 * self.wheel_mass_kg
     }
 
+    /// Height above the road of the whole vehicle's centre of gravity at
+    /// rest (the body's at `cg_height_m`, the four wheels' at their hubs,
+    /// `tyre_radius_m` up), m.
+    pub fn whole_cg_height_m(&self, tyre_radius_m: f64) -> f64 {
+        (self.sprung_mass_kg * self.cg_height_m + 4.0 * self.wheel_mass_kg * tyre_radius_m)
+            / self.total_mass_kg()
+    }
+
     pub fn wheelbase_m(&self) -> f64 {
         self.cg_to_front_axle_m + self.cg_to_rear_axle_m
     }

@@ -172,6 +172,32 @@ impl Vehicle {
         self.derived.total_mass_kg
     }
 
+    /// The gravity levers of the whole vehicle about the edges of its
+    /// support in the present state, m: the quantity whose crossing of zero
+    /// (moving out) is the step's tip-over criterion.
+    pub fn stability(&self) -> crate::model::rollover::Stability {
+        self.derived.stability(&self.params, &self.x)
+    }
+
+    /// Each corner's suspension travel from its static position in the
+    /// present state, FL FR RL RR, m (+ towards bump), as the ride
+    /// equations take it ([`crate::model::ride::suspension_travel_m`]).
+    pub fn suspension_travel_m(&self) -> [f64; 4] {
+        let x = &self.x;
+        let (sr, sp, cp) = (x[idx::ROLL].sin(), x[idx::PITCH].sin(), x[idx::PITCH].cos());
+        std::array::from_fn(|i| {
+            crate::model::ride::suspension_travel_m(
+                &self.derived.ride,
+                i,
+                x[idx::HEAVE],
+                sr,
+                cp,
+                sp,
+                x[idx::WHEEL_Z + i],
+            )
+        })
+    }
+
     /// The inputs of the last step that the state carries (the AFS angle,
     /// the turret bearing and the brake torques; the others as given).
     pub fn last_inputs(&self) -> &Inputs {
