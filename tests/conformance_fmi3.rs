@@ -12,7 +12,7 @@ use fmi_common::{vr, Log, Record, GUID};
 
 use std::cell::RefCell;
 use std::ffi::CString;
-use std::os::raw::{c_char, c_int, c_void};
+use std::os::raw::c_void;
 use std::ptr::{null, null_mut};
 
 // ------------------------------------------------------------- harness
@@ -22,8 +22,8 @@ use std::ptr::{null, null_mut};
 #[derive(Default)]
 #[repr(C)]
 struct Env {
-    /// First, so that the logMessage callback may read the environment as
-    /// the shared harness's `Log`.
+    /// First, so that the shared logMessage callback (`record3`) may read
+    /// the environment as its `Log`.
     log: Log,
     /// (intermediateUpdateTime, intermediateStepFinished, canReturnEarly).
     updates: RefCell<Vec<(f64, bool, bool)>>,
@@ -32,27 +32,6 @@ struct Env {
     early_at: RefCell<Option<f64>>,
     /// Ask for an early return at a future time (earlyReturnTime), once.
     early_time_request: RefCell<Option<f64>>,
-}
-
-unsafe extern "C" fn log_message(
-    env: *mut c_void,
-    status: c_int,
-    cat: *const c_char,
-    msg: *const c_char,
-) {
-    assert!(
-        !cat.is_null() && !msg.is_null(),
-        "NULL string to logMessage"
-    );
-    let e = &*(env as *const Env);
-    let r = Record {
-        instance: String::new(),
-        status,
-        category: std::ffi::CStr::from_ptr(cat).to_string_lossy().into_owned(),
-        message: std::ffi::CStr::from_ptr(msg).to_string_lossy().into_owned(),
-        format: String::new(),
-    };
-    e.log.records.lock().unwrap().push(r);
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -122,7 +101,7 @@ impl Inst {
                 null(),
                 0,
                 &*env as *const Env as *mut c_void,
-                Some(log_message),
+                Some(record3),
                 if o.callback {
                     Some(intermediate_update)
                 } else {
@@ -1102,7 +1081,7 @@ fn s4_2_2_a_discrete_input_cannot_be_set_inside_the_callback() {
             null(),
             0,
             &*env as *const Env as *mut c_void,
-            Some(log_message),
+            Some(record3),
             Some(set_in_callback),
         )
     };

@@ -107,6 +107,20 @@ impl InstanceData {
         Ok(Vehicle::new(self.params(), self.inputs())?)
     }
 
+    /// Leaves initialization mode into `next` (either standard's
+    /// ExitInitializationMode): the vehicle is built from the final
+    /// parameters and the inputs as set now, so the turret starts laid on
+    /// the initial bearing, at the start time. Returns the notice of
+    /// [`Self::scheduled_shot_notice`] for the caller to log.
+    pub fn exit_initialization(&mut self, next: ModelState) -> Result<Option<String>, FmiError> {
+        let vehicle = self.build_vehicle()?;
+        self.outputs = Some(vehicle.outputs());
+        self.vehicle = Some(vehicle);
+        self.comm_time = self.start_time;
+        self.state = next;
+        Ok(self.scheduled_shot_notice())
+    }
+
     /// The outputs for fmi2GetXxx: those of the vehicle, or during
     /// initialization those of a provisional vehicle built from the values
     /// set so far.

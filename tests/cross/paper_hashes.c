@@ -31,18 +31,7 @@
 
 #include "../../examples/c_host/ArmouredVehicle_vr.h"
 #include "../../examples/c_host/fmi2_types.h"
-
-#ifdef _WIN32
-#include <windows.h>
-typedef HMODULE library_t;
-static library_t open_library(const char *path) { return LoadLibraryA(path); }
-static void *symbol(library_t lib, const char *name) { return (void *)GetProcAddress(lib, name); }
-#else
-#include <dlfcn.h>
-typedef void *library_t;
-static library_t open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
-static void *symbol(library_t lib, const char *name) { return dlsym(lib, name); }
-#endif
+#include "../../examples/c_host/fmi2_loader.h"
 
 #define PI 3.14159265358979323846
 #define STEPS 5000      /* 5 s at 1 ms */
@@ -102,13 +91,6 @@ static void record(FILE *f, double x) {
     if (f) fwrite(&x, sizeof x, 1, f);
 }
 
-#define LOAD(name)                                                    \
-    name##TYPE name = (name##TYPE)symbol(lib, #name);                 \
-    if (!name) {                                                      \
-        fprintf(stderr, "paper_hashes: %s not exported\n", #name);    \
-        return 2;                                                     \
-    }
-
 #define CHECK(call)                                                   \
     do {                                                              \
         if ((call) != fmi2OK) {                                       \
@@ -128,24 +110,13 @@ int main(int argc, char **argv) {
         fprintf(stderr, "paper_hashes: cannot write %s\n", argv[2]);
         return 2;
     }
-    library_t lib = open_library(argv[1]);
+    fmi2_library lib = fmi2_open_library(argv[1]);
     if (!lib) {
         fprintf(stderr, "paper_hashes: cannot load %s\n", argv[1]);
         return 2;
     }
-    LOAD(fmi2Instantiate)
-    LOAD(fmi2FreeInstance)
-    LOAD(fmi2SetupExperiment)
-    LOAD(fmi2EnterInitializationMode)
-    LOAD(fmi2ExitInitializationMode)
-    LOAD(fmi2Terminate)
-    LOAD(fmi2SetReal)
-    LOAD(fmi2SetInteger)
-    LOAD(fmi2SetBoolean)
-    LOAD(fmi2GetReal)
-    LOAD(fmi2GetInteger)
-    LOAD(fmi2GetBoolean)
-    LOAD(fmi2DoStep)
+    FMI2_LOAD_CO_SIMULATION(lib, "paper_hashes")
+    FMI2_LOAD(lib, fmi2GetBoolean, "paper_hashes")
 
     static const double speeds_km_h[] = {40.0, 60.0};
     static const int calibres_mm[] = {75, 57};

@@ -10,7 +10,9 @@ use std::os::raw::{c_char, c_int, c_void};
 pub use armoured_vehicle::fmi3::api::*;
 pub use armoured_vehicle::fmi3::ffi_types::*;
 
-unsafe extern "C" fn record3(
+/// The logMessage callback: `env` points at a [`Log`], or at a `#[repr(C)]`
+/// struct whose first field is one.
+pub unsafe extern "C" fn record3(
     env: *mut c_void,
     status: c_int,
     category: *const c_char,

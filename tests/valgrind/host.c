@@ -21,6 +21,7 @@
 
 #include "../../examples/c_host/ArmouredVehicle_vr.h"
 #include "../../examples/c_host/fmi2_types.h"
+#include "../../examples/c_host/fmi2_loader.h"
 
 static int errors_logged = 0;
 
@@ -37,13 +38,6 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
         fputc('\n', stderr);
     }
 }
-
-#define LOAD(name)                                                           \
-    name##TYPE name = (name##TYPE)dlsym(lib, #name);                         \
-    if (!name) {                                                             \
-        fprintf(stderr, "host: %s not exported\n", #name);                   \
-        return 2;                                                            \
-    }
 
 #define CHECK(call)                                                          \
     do {                                                                     \
@@ -65,24 +59,13 @@ int main(int argc, char **argv) {
         fprintf(stderr, "host: %s\n", dlerror());
         return 2;
     }
-    LOAD(fmi2Instantiate)
-    LOAD(fmi2FreeInstance)
-    LOAD(fmi2SetupExperiment)
-    LOAD(fmi2EnterInitializationMode)
-    LOAD(fmi2ExitInitializationMode)
-    LOAD(fmi2Terminate)
-    LOAD(fmi2SetReal)
-    LOAD(fmi2SetInteger)
-    LOAD(fmi2SetBoolean)
-    LOAD(fmi2GetReal)
-    LOAD(fmi2GetInteger)
-    LOAD(fmi2DoStep)
-    LOAD(fmi2GetFMUstate)
-    LOAD(fmi2SetFMUstate)
-    LOAD(fmi2FreeFMUstate)
-    LOAD(fmi2SerializedFMUstateSize)
-    LOAD(fmi2SerializeFMUstate)
-    LOAD(fmi2DeSerializeFMUstate)
+    FMI2_LOAD_CO_SIMULATION(lib, "host")
+    FMI2_LOAD(lib, fmi2GetFMUstate, "host")
+    FMI2_LOAD(lib, fmi2SetFMUstate, "host")
+    FMI2_LOAD(lib, fmi2FreeFMUstate, "host")
+    FMI2_LOAD(lib, fmi2SerializedFMUstateSize, "host")
+    FMI2_LOAD(lib, fmi2SerializeFMUstate, "host")
+    FMI2_LOAD(lib, fmi2DeSerializeFMUstate, "host")
 
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     double first_peak = -1.0;

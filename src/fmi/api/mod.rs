@@ -198,15 +198,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     guarded(c, Func::ExitInitializationMode, |inst| {
-        // Built from the final parameters and the inputs as set now, so the
-        // turret starts laid on the initial bearing.
-        let d = &mut inst.data;
-        let vehicle = d.build_vehicle()?;
-        d.outputs = Some(vehicle.outputs());
-        d.vehicle = Some(vehicle);
-        d.comm_time = d.start_time;
-        d.state = ModelState::StepComplete;
-        if let Some(notice) = inst.data.scheduled_shot_notice() {
+        if let Some(notice) = inst.data.exit_initialization(ModelState::StepComplete)? {
             inst.logger.info(Category::Info, || {
                 format!("fmi2ExitInitializationMode: {notice}")
             });

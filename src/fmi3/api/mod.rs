@@ -310,13 +310,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     guarded(instance, Func::ExitInitializationMode, |inst| {
         let next = inst.initialized_state();
-        let d = &mut inst.data;
-        let vehicle = d.build_vehicle()?;
-        d.outputs = Some(vehicle.outputs());
-        d.vehicle = Some(vehicle);
-        d.comm_time = d.start_time;
-        d.state = next;
-        if let Some(notice) = inst.data.scheduled_shot_notice() {
+        if let Some(notice) = inst.data.exit_initialization(next)? {
             inst.logger.info(Category::Info, || {
                 format!("fmi3ExitInitializationMode: {notice}")
             });
