@@ -6,6 +6,7 @@
 # sanitizer flags.
 #
 #   scripts/fuzz.sh [SECONDS]        each target for SECONDS (default 60),
+#                                    both at once (one core each),
 #                                    from the committed corpus fuzz/corpus/T;
 #                                    new inputs go to a scratch directory,
 #                                    the committed corpus is not changed
@@ -36,21 +37,34 @@ export RUSTC_BOOTSTRAP=1
 # tests/conformance_state_memory.rs's to find.
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=0}"
 
-rc=0
-for t in fmi2_api fmi3_api; do
-  scratch="$(mktemp -d)"
-  mkdir -p "fuzz/corpus/$t"
+TARGETS=(fmi2_api fmi3_api)
+# Both targets are built once, then fuzzed at the same time (libFuzzer runs
+# one process per target, one core each): the run takes SECONDS, not twice.
+cargo fuzz build --release </dev/null
+logs="$(mktemp -d)"
+trap 'rm -rf "$logs"' EXIT
+declare -A pids=()
+for t in "${TARGETS[@]}"; do
+  mkdir -p "$logs/$t" "fuzz/corpus/$t"
   echo "fuzz: $t for ${seconds} s"
   # -rss_limit_mb: a leak or runaway allocation is a finding; -timeout: no
   # session of 200 calls may take 10 s (the bounded-work property).
-  if ! cargo fuzz run --release "$t" "$scratch" "fuzz/corpus/$t" -- \
+  cargo fuzz run --release "$t" "$logs/$t" "fuzz/corpus/$t" -- \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-    -max_len=4096 -print_final_stats=1 </dev/null; then
-    rc=1
-  fi
-  if [ $keep -eq 1 ] && [ $rc -eq 0 ]; then
-    cargo fuzz run --release "$t" -- -merge=1 "fuzz/corpus/$t" "$scratch" </dev/null
-  fi
-  rm -rf "$scratch"
+    -max_len=4096 -print_final_stats=1 </dev/null >"$logs/$t.log" 2>&1 &
+  pids[$t]=$!
 done
+rc=0
+for t in "${TARGETS[@]}"; do
+  trc=0
+  wait "${pids[$t]}" || trc=$?
+  echo "--- fuzz: $t (exit $trc)"
+  cat "$logs/$t.log"
+  [ $trc -eq 0 ] || rc=1
+done
+if [ $keep -eq 1 ] && [ $rc -eq 0 ]; then
+  for t in "${TARGETS[@]}"; do
+    cargo fuzz run --release "$t" -- -merge=1 "fuzz/corpus/$t" "$logs/$t" </dev/null
+  done
+fi
 exit $rc

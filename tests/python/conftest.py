@@ -4,6 +4,33 @@ The FMU is target/fmu/ArmouredVehicle.fmu (under $CARGO_TARGET_DIR when set),
 or $ARMOURED_VEHICLE_FMU; the FMI 3.0 FMU ArmouredVehicle-fmi3.fmu beside it,
 or $ARMOURED_VEHICLE_FMU3. It is built by `cargo run --release -p fmu-build`
 (./run-tests does that first). A missing FMU is an error, never a skip.
+
+Parallel safety: ./run-tests runs this suite with two pytest-xdist workers
+(`pytest -n 2`, two processes that share the checkout, the target directory
+and the machine). Every test must pass in either worker, in any order,
+beside any other test. The rules:
+
+1. Write only below `tmp_path` / `tmp_path_factory` (unique per worker and
+   test). Never write into the checkout: no fixed output folder (pass
+   `--out tmp_path / ...` to the study, sweep and calibrate commands), no
+   generated file beside the sources, no fixed name in /tmp.
+2. Unpack an FMU with the `unzipdir` fixture or into `tmp_path`, never into
+   a shared folder; never modify the FMUs in target/fmu/ (read them).
+3. Servers bind port 0 on 127.0.0.1 (the system picks a free port; read it
+   back from the socket); Dask clusters get `scheduler_port=0` (the
+   LocalCluster default) and `dashboard_address=":0"`. No fixed port.
+4. A fixture that builds with cargo (test_panic_guard.py, `native()` here)
+   names its own `--target-dir` under target/ or uses the default one:
+   cargo's lock on a target directory makes a second worker wait for the
+   first build and then reuse it, so a build happens once.
+5. Session fixtures run once per worker, not once per run: they must not
+   assume they are alone (rules 1-4 apply to them too).
+6. Environment variables through `monkeypatch` only; no test relies on
+   another test's side effects or on running first.
+7. Keep a test to one core: process pools (Dask, multiprocessing) start at
+   most 2 workers, and only where the pool is what the test checks.
+
+`pytest -n 0` (or without -n) runs the suite in one process, for debugging.
 """
 
 import io
