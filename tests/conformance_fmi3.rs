@@ -30,8 +30,6 @@ struct Env {
     /// Ask for an early return at the first intermediate point at or after
     /// this time (with earlyReturnTime = that point).
     early_at: RefCell<Option<f64>>,
-    /// Ask for an early return at a future time (earlyReturnTime), once.
-    early_time_request: RefCell<Option<f64>>,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -53,12 +51,6 @@ unsafe extern "C" fn intermediate_update(
         if time >= at && can_return_early != 0 {
             *early_requested = 1;
             *early_time = time;
-        }
-    }
-    if let Some(t) = e.early_time_request.borrow_mut().take() {
-        if can_return_early != 0 {
-            *early_requested = 1;
-            *early_time = t;
         }
     }
 }
@@ -1098,129 +1090,8 @@ fn s4_2_2_a_discrete_input_cannot_be_set_inside_the_callback() {
 }
 
 // ------------------------------------ the fixes of issue 26 (fmi branch)
-
-/// 4.2.1: earlyReturn = true is only allowed if earlyReturnAllowed = true
-/// at instantiation: with it false, with and without an intermediate-update
-/// callback, every step through the scheduled shot (1.5 s) and its pulse
-/// end (1.75 s) ends at t + h, and the importer's next point is accepted.
-#[test]
-fn s4_2_1_early_return_only_when_allowed() {
-    for (callback, event_mode) in [(false, false), (true, false), (true, true), (false, true)] {
-        let f = Inst::ready(
-            Opts {
-                callback,
-                event_mode,
-                ..Opts::default()
-            },
-            None,
-        );
-        for k in 0..25 {
-            let t = k as f64 * 0.1;
-            let (s, event, _, early, last) = f.step(t, 0.1);
-            assert_eq!(s, fmi3OK, "step from {t}: {:?}", f.records());
-            assert!(!early, "earlyReturn at {last} (callback {callback})");
-            assert_eq!(last, t + 0.1);
-            if event {
-                assert_eq!(unsafe { fmi3EnterEventMode(f.c) }, fmi3OK);
-                f.update_discrete_states();
-                assert_eq!(unsafe { fmi3EnterStepMode(f.c) }, fmi3OK);
-            }
-        }
-    }
-}
-
-/// 4.2.1: a step that is not completed returns fmi3Discard only "if the
-/// FMU is in the same state as before the call"; otherwise the FMU asks to
-/// stop with terminateSimulation = true. At the tip-over either the time
-/// and every output read as before the call, or the step returned OK or
-/// Warning with terminateSimulation and lastSuccessfulTime where the model
-/// stopped, and fmi3Terminate is accepted.
-#[test]
-fn s4_2_1_discard_leaves_the_state_as_it_was_before_the_call() {
-    for early_return in [false, true] {
-        let f = about_to_tip(Opts {
-            early_return,
-            ..Opts::default()
-        });
-        let h = 0.01;
-        let mut t = 0.0;
-        loop {
-            let before = (f.f64("time"), f.bits(&WATCHED[..7]));
-            let (s, _, term, _, last) = f.step(t, h);
-            if s == fmi3Discard {
-                assert_eq!(f.f64("time"), before.0, "time moved in a discarded step");
-                assert_eq!(f.bits(&WATCHED[..7]), before.1, "outputs moved");
-                break;
-            }
-            assert!(s == fmi3OK || s == fmi3Warning, "{s}");
-            if term {
-                assert!(last > t && last <= t + h, "{t} -> {last}");
-                assert_eq!(f.f64("time"), last);
-                assert_eq!(unsafe { fmi3Terminate(f.c) }, fmi3OK);
-                break;
-            }
-            t = last;
-            assert!(t < 20.0, "no tip-over");
-        }
-    }
-}
-
-/// 2.3.1: with loggingOn = false the FMU must not call logMessage. The
-/// FMU keeps the next revision's exception for Error and Fatal (the only
-/// way an importer learns why an instance died); a Warning (past the stop
-/// time) and the tip-over (whose channel is the outputs `tipped_over`,
-/// `tip_over_time`) are not logged.
-#[test]
-fn s2_3_1_logging_off_means_no_log_message_but_error_and_fatal() {
-    let off = Opts::default();
-    let f = Inst::ready(off, Some(0.01));
-    f.step(0.0, 0.01);
-    assert_eq!(f.step(0.01, 0.01).0, fmi3Warning);
-    assert!(f.records().is_empty(), "{:?}", f.records());
-    let f = about_to_tip(off);
-    step_until_not_ok(&f, 1e-3, 5000);
-    assert!(
-        f.records().iter().all(|r| r.status >= fmi3Error),
-        "{:?}",
-        f.records()
-    );
-    let r = vr("tipped_over");
-    let mut b = 0u8;
-    assert_eq!(unsafe { fmi3GetBoolean(f.c, &r, 1, &mut b, 1) }, fmi3OK);
-    assert_eq!(b, 1, "the tip-over is in the outputs");
-    assert!(f.f64("tip_over_time") > 0.0);
-}
-
-/// 2.3.5: the FMU's own shot at `scheduled_shot_time` is a time event it
-/// knows in advance: fmi3UpdateDiscreteStates after initialization
-/// announces it as nextEventTime; in the Event Mode there the next one is
-/// the pulse's end, which the firing lasts for (later than the shot).
-#[test]
-fn s2_3_5_next_event_time_announces_the_scheduled_shot_and_the_pulse_end() {
-    let f = Inst::new(Opts {
-        event_mode: true,
-        ..Opts::default()
-    });
-    assert_eq!(f.enter_init(0.0, None), fmi3OK);
-    assert_eq!(unsafe { fmi3ExitInitializationMode(f.c) }, fmi3OK);
-    let shot = f.f64("scheduled_shot_time");
-    let (s, _, _, defined, next) = f.update_discrete_states();
-    assert_eq!(s, fmi3OK);
-    assert!(defined, "the scheduled shot is not announced");
-    assert_eq!(next, shot);
-    assert_eq!(unsafe { fmi3EnterStepMode(f.c) }, fmi3OK);
-    let mut t = 0.0;
-    while t < shot - 1e-9 {
-        let h = (shot - t).min(0.4);
-        let (s, .., last) = f.step(t, h);
-        assert_eq!(s, fmi3OK);
-        t = last;
-    }
-    assert_eq!(unsafe { fmi3EnterEventMode(f.c) }, fmi3OK);
-    let (s, _, _, defined, pulse_end) = f.update_discrete_states();
-    assert_eq!(s, fmi3OK);
-    assert!(defined && pulse_end > shot, "pulse end {pulse_end}");
-}
+//
+// The other clauses of those fixes are tested once, in tests/fmi3_clauses.rs.
 
 /// 2.3.5 with 4.2.1: one Event Mode per pulse edge. An importer stepping
 /// by 1, 5 or 7 ms with early return allowed enters Event Mode when the
@@ -1269,54 +1140,4 @@ fn s2_3_5_one_event_mode_per_pulse_edge() {
         }
         assert_eq!(events.len(), 2, "h = {h}: Event Modes at {events:?}");
     }
-}
-
-/// 4.2.2: earlyReturnTime asked for in the callback is honoured when it
-/// lies ahead (currentCommunicationPoint <= earlyReturnTime <= t + h): the
-/// step ends there.
-#[test]
-fn s4_2_2_a_future_early_return_time_is_honoured() {
-    let f = Inst::ready(
-        Opts {
-            callback: true,
-            early_return: true,
-            ..Opts::default()
-        },
-        None,
-    );
-    *f.env.early_time_request.borrow_mut() = Some(0.05);
-    let (s, _, _, early, last) = f.step(0.0, 0.1);
-    assert_eq!(s, fmi3OK);
-    assert!(early);
-    assert_eq!(last, 0.05);
-}
-
-/// 2.3.2: in Instantiated the importer may get the start values the
-/// description defines: fmi3GetFloat64 of `initial_speed` answers its
-/// start value, and the instance stays usable.
-#[test]
-fn s2_3_2_start_values_can_be_read_in_instantiated() {
-    let f = Inst::new(Opts::default());
-    let def = fmi_common::variables::by_name("initial_speed").unwrap();
-    assert_eq!(f.f64("initial_speed"), def.start.unwrap());
-    assert_eq!(f.enter_init(0.0, None), fmi3OK);
-}
-
-/// 2.3.1: '#' is the escape character of logMessage texts (a literal '#'
-/// is written '##'): an importer's string with a '#' in a message (an
-/// unknown log category) arrives doubled.
-#[test]
-fn s2_3_1_a_hash_in_a_message_is_doubled() {
-    let f = Inst::ready(LOGGING, None);
-    let cats = [c"log#1".as_ptr()];
-    assert_eq!(
-        unsafe { fmi3SetDebugLogging(f.c, fmi3True, 1, cats.as_ptr()) },
-        fmi3Error
-    );
-    let r = f.records();
-    assert!(r.iter().any(|r| r.message.contains("log##1")), "{r:?}");
-    assert!(
-        !r.iter().any(|r| r.message.replace("##", "").contains('#')),
-        "{r:?}"
-    );
 }

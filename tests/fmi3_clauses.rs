@@ -244,6 +244,12 @@ fn fmi3_2_3_1_no_log_message_with_logging_off_except_error_and_fatal() {
         "{:?}",
         hook.log.records
     );
+    // The tip-over's channel is the outputs.
+    let tipped = vr("tipped_over");
+    let mut b = 0u8;
+    assert_eq!(unsafe { fmi3GetBoolean(c, &tipped, 1, &mut b, 1) }, fmi3OK);
+    assert_eq!(b, 1, "the tip-over is in the outputs");
+    assert!(f64_of(c, "tip_over_time") > 0.0);
     // An error is still told.
     assert_eq!(do_step(c, 99.0, 0.5).0, fmi3Error);
     let records = hook.log.records.lock().unwrap().clone();
@@ -272,6 +278,7 @@ fn fmi3_next_event_time_announces_the_scheduled_shot_and_the_pulse_end() {
     let hook = Hook::default();
     let c = instance(&hook, true, true, false, false);
     init(c); // Event Mode after initialization
+    assert_eq!(f64_of(c, "scheduled_shot_time"), SHOT_S);
     assert_eq!(next_event(c), Some(SHOT_S));
     assert_eq!(unsafe { fmi3EnterStepMode(c) }, fmi3OK);
     // One 0.4 s step: returns early at the shot, then at the pulse end.
@@ -446,6 +453,12 @@ fn fmi3_start_values_can_be_read_in_instantiated() {
         .message
         .contains("no start value"));
     unsafe { fmi3FreeInstance(c) };
+    // Reading a start value leaves the instance usable.
+    let hook = Hook::default();
+    let c = instance(&hook, false, false, false, false);
+    assert_eq!(f64_of(c, "initial_speed"), speed.start.unwrap());
+    init(c);
+    unsafe { fmi3FreeInstance(c) };
 }
 
 #[test]
@@ -489,6 +502,17 @@ fn messages_double_hashes_and_print_huge_numbers_short() {
     let m = hook.log.records.lock().unwrap()[0].message.clone();
     // FMI 3.0.1 section 2.3.1: '#' starts a variable reference, "##" is '#'.
     assert!(m.contains("\"log##Mine\""), "{m}");
+    assert!(
+        !hook
+            .log
+            .records
+            .lock()
+            .unwrap()
+            .iter()
+            .any(|r| r.message.replace("##", "").contains('#')),
+        "a lone '#' in {:?}",
+        hook.log.records
+    );
     unsafe { fmi3FreeInstance(c) };
     let hook = Hook::default();
     let c = instance(&hook, false, false, false, false);
