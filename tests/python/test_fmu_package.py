@@ -6,10 +6,11 @@ import os
 import re
 import subprocess
 import zipfile
+from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, fmu_path, table_constants
+from conftest import ROOT, table_constants
 
 
 def test_validate_fmu_reports_no_problem(fmu):
@@ -123,10 +124,25 @@ def test_documentation_lists_every_variable(fmu, model_description):
     assert "Limits" in page
 
 
-def test_rebuilding_gives_identical_bytes(fmu):
+def test_rebuilding_gives_identical_bytes(fmu, tmp_path):
+    """fmu-build --no-build packs the libraries already built into the same
+    bytes again. It packs into a target directory of its own (the built
+    libraries linked into it), never over target/fmu/, which the other
+    pytest worker is reading (conftest.py, rule 2)."""
     before = fmu.read_bytes()
+    before3 = fmu.with_name("ArmouredVehicle-fmi3.fmu").read_bytes()
+    target = Path(os.environ.get("CARGO_TARGET_DIR") or ROOT / "target")
+    target = target if target.is_absolute() else ROOT / target
     cargo = os.environ.get("CARGO", "cargo")
-    args = ["--no-build"] + (["--all-platforms"] if all_platforms(fmu) else [])
-    subprocess.run([cargo, "run", "--quiet", "--release", "-p", "fmu-build", "--", *args],
+    subprocess.run([cargo, "build", "--quiet", "--release", "-p", "fmu-build"],
                    cwd=ROOT, check=True, capture_output=True)
-    assert fmu_path().read_bytes() == before
+    own = tmp_path / "target"
+    own.mkdir()
+    for libraries in ("x86_64-unknown-linux-gnu", "cross"):
+        if (target / libraries).is_dir():
+            (own / libraries).symlink_to(target / libraries)
+    args = ["--no-build"] + (["--all-platforms"] if all_platforms(fmu) else [])
+    subprocess.run([str(target / "release" / "fmu-build"), *args], cwd=ROOT, check=True,
+                   capture_output=True, env={**os.environ, "CARGO_TARGET_DIR": str(own)})
+    assert (own / "fmu" / "ArmouredVehicle.fmu").read_bytes() == before
+    assert (own / "fmu" / "ArmouredVehicle-fmi3.fmu").read_bytes() == before3
