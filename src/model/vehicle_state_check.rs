@@ -20,7 +20,7 @@
 
 use crate::model::rollover::STOP_SOLID_COMPRESSION_M;
 use crate::model::signals::INPUTS;
-use crate::model::vehicle::{idx, Vehicle};
+use crate::model::vehicle::{idx, State, Vehicle};
 
 /// A quantity of a state the model cannot reach, and why.
 #[derive(Clone, Debug, PartialEq)]
@@ -45,6 +45,15 @@ const MAX_UPRIGHT_ANGLE_RAD: f64 = std::f64::consts::FRAC_PI_2;
 /// vehicle somewhat past the fastest start speed, never by half of it.
 const SPEED_MARGIN: f64 = 1.5;
 
+/// The body's roll angle, or its pitch angle, as a refusal names it.
+fn attitude(x: &State, roll: bool) -> (&'static str, f64) {
+    if roll {
+        ("roll angle (rad)", x[idx::ROLL])
+    } else {
+        ("pitch angle (rad)", x[idx::PITCH])
+    }
+}
+
 fn refuse(quantity: &'static str, value: f64, why: String) -> Result<(), Unreachable> {
     Err(Unreachable {
         quantity,
@@ -68,11 +77,7 @@ impl Vehicle {
             // of a run, so it must carry a tip-over.
             let (lever_m, edge) = self.stability().margin();
             if lever_m <= 0.0 {
-                let (quantity, value) = if edge.is_roll() {
-                    ("roll angle (rad)", x[idx::ROLL])
-                } else {
-                    ("pitch angle (rad)", x[idx::PITCH])
-                };
+                let (quantity, value) = attitude(x, edge.is_roll());
                 return refuse(
                     quantity,
                     value,
@@ -182,11 +187,7 @@ impl Vehicle {
             }
             let across = (travel - travel_m[k ^ 1]).abs();
             let along = (travel - travel_m[k ^ 2]).abs();
-            let (quantity, value) = if across >= along {
-                ("roll angle (rad)", x[idx::ROLL])
-            } else {
-                ("pitch angle (rad)", x[idx::PITCH])
-            };
+            let (quantity, value) = attitude(x, across >= along);
             return refuse(
                 quantity,
                 value,
