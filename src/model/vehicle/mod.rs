@@ -285,7 +285,7 @@ impl Vehicle {
     /// support in the present state, m: the quantity whose crossing of zero
     /// (moving out) is the step's tip-over criterion.
     pub fn stability(&self) -> crate::model::rollover::Stability {
-        self.derived.stability(&self.params, &self.x)
+        self.derived.stability(&self.params, &self.x, &self.ground)
     }
 
     /// Each corner's suspension travel from its static position in the
