@@ -175,6 +175,27 @@ impl Steering {
         };
         let t_align = finite(aligning_moment_nm);
         let d = c.derived;
+        // At rest with no input and no aligning moment the advance would
+        // return the state's own bits: skip it (see `is_fixed_point`).
+        if input == 0.0 && t_align == 0.0 && is_fixed_point::<M>(p, &d, &self.x, input, t_align) {
+            self.aux = aux_with::<M>(p, &d, &self.x);
+            return;
+        }
+        self.integrate::<M>(p, &d, dt_s, input, t_align);
+    }
+
+    /// The ROS2 substeps of [`Steering::advance_prepared`] over `dt_s` > 0
+    /// with the input and aligning moment held, and the outputs at the end.
+    #[inline(always)]
+    fn integrate<M: Math>(
+        &mut self,
+        p: &SteeringParams,
+        d: &Derived,
+        dt_s: f64,
+        input: f64,
+        t_align: f64,
+    ) {
+        let d = *d;
         // The 1e-9 slack keeps a step of h + float noise at the same count.
         let n_sub = (dt_s / p.max_substep_s * (1.0 - 1e-9)).ceil().max(1.0);
         let h = dt_s / n_sub;
@@ -288,6 +309,44 @@ impl Steering {
             assist_torque_nm: s[N + 1],
         };
     }
+}
+
+/// Whether an advance from `x` with these inputs returns `x` bit for bit,
+/// whatever the step and the substeps: f(x) is exactly zero in every
+/// component, no component is -0.0, and [`project`] leaves `x` alone. Then
+/// in every ROS2 substep k1 = W^-1 f(x) is a sum of products with zero,
+/// hence +-0 (or NaN if W^-1 is not finite, and the step falls back to
+/// linearly implicit Euler, whose k = W^-1 f(x) is +-0 alike, or holds x
+/// when that fails too); x + h k1 = x (x + (+-0) is x for x != -0.0), so
+/// f(x + h k1) = f(x) = 0, k2 = W^-1 (0 - 2 k1) = +-0 and
+/// x + h (3/2 k1 + 1/2 k2) = x; `project` is then a no-op, and every
+/// further substep starts from the same x. The rest state of
+/// [`Steering::new`] with zero input and zero aligning moment is such a
+/// point when its static pressures balance the supply exactly (tests).
+#[inline(always)]
+fn is_fixed_point<M: Math>(
+    p: &SteeringParams,
+    d: &Derived,
+    x: &[f64; N],
+    input: f64,
+    t_align: f64,
+) -> bool {
+    let negative_zero = (-0.0f64).to_bits();
+    if x.iter()
+        .any(|v| v.to_bits() == negative_zero || !v.is_finite())
+    {
+        return false;
+    }
+    let f = rhs_only::<M>(p, d, x, input, t_align);
+    if f.iter().any(|&v| v != 0.0) {
+        return false;
+    }
+    let mut projected = *x;
+    project(p, d, &mut projected);
+    projected
+        .iter()
+        .zip(x)
+        .all(|(a, b)| a.to_bits() == b.to_bits())
 }
 
 /// Static (centred, at rest) pressures (P_s, (P_l + P_r)/2): the four metering

@@ -77,6 +77,51 @@ fn static_equilibrium_stays_exactly_put() {
 }
 
 #[test]
+fn the_rest_point_is_an_exact_fixed_point_of_the_scheme() {
+    // The skip at rest (is_fixed_point) must give the bits of the full
+    // advance: f(rest) is exactly zero, and the substeps themselves return
+    // the rest state for every step, substep and Jacobian mode, with the
+    // fast and the reference functions.
+    use crate::model::fastmath::Fast;
+    fn check<M: Math>(p: &SteeringParams) {
+        let rest = Steering::new(p);
+        let d = Derived::new(p);
+        assert!(
+            is_fixed_point::<M>(p, &d, &rest.x, 0.0, 0.0),
+            "f(rest) is not exactly zero"
+        );
+        for dt in [1e-3, 3.7e-4, 2e-3, 1e-9] {
+            let mut full = rest.clone();
+            full.integrate::<M>(p, &d, dt, 0.0, 0.0);
+            let mut skipped = rest.clone();
+            skipped.advance_with::<M>(p, dt, 0.0, 0.0);
+            let bits = |s: &Steering| s.state().map(f64::to_bits);
+            assert_eq!(bits(&full), bits(&rest), "dt {dt}");
+            assert_eq!(bits(&skipped), bits(&full), "dt {dt}");
+        }
+        // Off the rest point the skip does not apply.
+        let mut moved = rest.clone();
+        moved.integrate::<M>(p, &d, 1e-3, 0.0, 5.0);
+        assert!(!is_fixed_point::<M>(p, &d, &moved.x, 0.0, 0.0));
+        assert!(!is_fixed_point::<M>(p, &d, &rest.x, 0.0, 1e-6));
+        assert!(!is_fixed_point::<M>(p, &d, &rest.x, 1e-6, 0.0));
+    }
+    let held = SteeringParams::default();
+    let per_substep = SteeringParams {
+        jacobian: SteeringJacobian::PerSubstep,
+        ..SteeringParams::default()
+    };
+    let hands_off = SteeringParams {
+        hands_off: 1.0,
+        ..SteeringParams::default()
+    };
+    for p in [&held, &per_substep, &hands_off] {
+        check::<Fast>(p);
+        check::<Libm>(p);
+    }
+}
+
+#[test]
 fn steady_state_follows_overall_ratio() {
     let p = SteeringParams::default();
     // small angle: the overall (centre) ratio

@@ -131,7 +131,7 @@ impl Vehicle {
                 let k: [(f64, f64); 4] = std::array::from_fn(|i| {
                     tyre::slip_stiffness(&self.params.tyre, w.normal_load_n[i])
                 });
-                let lag = self.lagged_slips::<M>(x, sin_steer, cos_steer, &w, k);
+                let lag = self.lagged_slips::<M>(x, sin_steer, cos_steer, &rolling, &w, k);
                 w.lag_rate_lateral_1_s = lag.rate_lateral_1_s;
                 w.lag_rate_longitudinal_1_s = lag.rate_longitudinal_1_s;
                 (lag.slip_angle_rad, lag.slip_ratio)
@@ -148,7 +148,7 @@ impl Vehicle {
         if d.relaxation.is_active() {
             let (ky, kx) = loads.slip_stiffness4();
             let k = std::array::from_fn(|i| (ky[i], kx[i]));
-            let lag = self.lagged_slips::<M>(x, sin_steer, cos_steer, &w, k);
+            let lag = self.lagged_slips::<M>(x, sin_steer, cos_steer, &rolling, &w, k);
             w.lag_rate_lateral_1_s = lag.rate_lateral_1_s;
             w.lag_rate_longitudinal_1_s = lag.rate_longitudinal_1_s;
             w.tyre = d
@@ -170,7 +170,24 @@ impl Vehicle {
         sin_steer: f64,
         cos_steer: f64,
     ) -> [(f64, f64, f64); 4] {
-        let v = self.wheel_frame_velocities(x, sin_steer, cos_steer);
+        let d = &self.derived;
+        let (wheel_z_m, wheel_z_rate_m_s) = (four(x, idx::WHEEL_Z), four(x, idx::WHEEL_Z_RATE));
+        let (axles, axle_rate) = ride::axle_rolls(&d.ride, wheel_z_m, wheel_z_rate_m_s);
+        let rolling = ride::contact_lateral_speeds_m_s(&d.ride, &axles, &axle_rate, wheel_z_m);
+        self.slip_velocities_with(x, sin_steer, cos_steer, &rolling)
+    }
+
+    /// [`Vehicle::slip_velocities`] given the contact points' lateral
+    /// speeds from the axles' roll, m/s (computed once per tyre evaluation).
+    #[inline(always)]
+    fn slip_velocities_with(
+        &self,
+        x: &State,
+        sin_steer: f64,
+        cos_steer: f64,
+        rolling_m_s: &[f64; 4],
+    ) -> [(f64, f64, f64); 4] {
+        let v = self.wheel_frame_velocities(x, sin_steer, cos_steer, rolling_m_s);
         std::array::from_fn(|i| {
             tyre_relaxation::slip_velocities(
                 v[i].0,
@@ -185,18 +202,21 @@ impl Vehicle {
     /// frames, m/s (longitudinal, lateral): the front wheels steered by the
     /// angle whose sine and cosine are given, the rear ones in the body's
     /// frame. The lateral speed includes the sideways motion of the contact
-    /// point that its axle's roll causes, as the kinematic slips do, so the
-    /// lag's steady state is exactly the kinematic slip.
+    /// point that its axle's roll causes (`rolling_m_s`), as the kinematic
+    /// slips do, so the lag's steady state is exactly the kinematic slip.
     #[inline(always)]
-    fn wheel_frame_velocities(&self, x: &State, sin_steer: f64, cos_steer: f64) -> [(f64, f64); 4] {
+    fn wheel_frame_velocities(
+        &self,
+        x: &State,
+        sin_steer: f64,
+        cos_steer: f64,
+        rolling_m_s: &[f64; 4],
+    ) -> [(f64, f64); 4] {
         let d = &self.derived;
-        let (wheel_z_m, wheel_z_rate_m_s) = (four(x, idx::WHEEL_Z), four(x, idx::WHEEL_Z_RATE));
-        let (axles, axle_rate) = ride::axle_rolls(&d.ride, wheel_z_m, wheel_z_rate_m_s);
-        let rolling = ride::contact_lateral_speeds_m_s(&d.ride, &axles, &axle_rate, wheel_z_m);
         std::array::from_fn(|i| {
             let (vcx, vcy) = slip::wheel_centre_velocity(
                 x[idx::VX],
-                x[idx::VY] + rolling[i],
+                x[idx::VY] + rolling_m_s[i],
                 x[idx::YAW_RATE],
                 d.ride.wheel_x_m[i],
                 d.ride.wheel_y_m[i],
@@ -218,13 +238,14 @@ impl Vehicle {
         x: &State,
         sin_steer: f64,
         cos_steer: f64,
+        rolling_m_s: &[f64; 4],
         w: &WheelForces,
         stiffness: [(f64, f64); 4],
     ) -> LaggedSlips {
         self.derived.relaxation.lagged::<M>(
             std::array::from_fn(|i| x[idx::LAG_LATERAL + i]),
             std::array::from_fn(|i| x[idx::LAG_LONGITUDINAL + i]),
-            self.slip_velocities(x, sin_steer, cos_steer),
+            self.slip_velocities_with(x, sin_steer, cos_steer, rolling_m_s),
             stiffness.map(|k| k.0),
             stiffness.map(|k| k.1),
             w.slip_angle_rad,
@@ -372,16 +393,18 @@ impl Vehicle {
         // Tyres (eqs. 4-5, 22-23, 6-13; slip.rs, tyre/). Tyres given were
         // evaluated at u's road-wheel angle with M's sine and cosine: theirs
         // are the same bits.
+        let evaluated;
         let wheels = match tyres {
-            Some(w) => *w,
+            Some(w) => w,
             None => {
                 let (sd, cd) = M::sin_cos(u.road_wheel_angle_rad);
-                self.wheels::<M>(x, sd, cd)
+                evaluated = self.wheels::<M>(x, sd, cd);
+                &evaluated
             }
         };
 
         // Handling, eqs. 14-17 (handling.rs, gun.rs).
-        let on_vehicle = self.vehicle_loads::<M>(x, u, &wheels);
+        let on_vehicle = self.vehicle_loads::<M>(x, u, wheels);
         let yaw_acc = on_vehicle.moments.total_nm() * d.inv.hull_yaw_inertia_1_kg_m2;
 
         // The sprung body's heave, roll and pitch (eqs. 1-3) coupled to a_x

@@ -76,13 +76,24 @@ impl Vehicle {
         )
     }
 
-    /// The first RK4 stage, at the state itself: the tyres' load-dependent
-    /// part comes from the end of the last step when it is known there.
+    /// The first RK4 stage, at the state itself: the tyres of the last
+    /// step's end when they were evaluated at this road-wheel angle (the
+    /// same computation, so the same bits), else their load-dependent part
+    /// when it is known there.
     pub(super) fn eval_derivative_at_state<M: Math>(
         &self,
         u: &StepInputs,
         steer_sin_cos: (f64, f64),
     ) -> State {
+        if let Some(wheels) = self.tyres_now.at(u.road_wheel_angle_rad) {
+            return kernels::rest_of_derivative::run::<M>(
+                self.derived.use_avx2,
+                self,
+                &self.x,
+                u,
+                wheels,
+            );
+        }
         match (&self.tyres_now.loads, self.tyres_now.valid) {
             (Some(loads), true) if !M::REFERENCE => {
                 let wheels = kernels::tyres::run::<M>(
