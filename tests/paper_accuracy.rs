@@ -259,3 +259,87 @@ fn the_shared_steering_jacobian_changes_the_paper_cases_by_its_stated_error() {
         worst[0].0, worst[0].1, worst[1].0, worst[1].1
     );
 }
+
+/// Yaw rate, lateral displacement and roll angle every 1 ms of an ISO 7401
+/// step steer (80 km/h, the wheel turned at 400 deg/s to 40 deg from
+/// 0.5 s, 3 s) with the integrator and step of `adjust`.
+fn step_steer(adjust: impl Fn(&mut VehicleParams)) -> Vec<[f64; 3]> {
+    let mut p = VehicleParams::default();
+    p.sim.initial_speed_m_s = 80.0 / 3.6;
+    adjust(&mut p);
+    let mut u = Inputs::default();
+    let mut v = Vehicle::new(p, &u).expect("valid parameters");
+    (0..3000)
+        .map(|k| {
+            let t = k as f64 * 1e-3;
+            u.steering_wheel_angle_rad =
+                ((t - 0.5) * 400f64.to_radians()).clamp(0.0, 40f64.to_radians());
+            v.advance_to((k + 1) as f64 * 1e-3, &u).expect("step");
+            let o = v.outputs();
+            [o.yaw_rate_rad_s, o.lateral_displacement_m, o.roll_angle_rad]
+        })
+        .collect()
+}
+
+/// The largest error of each signal against `reference`, as a fraction of
+/// the reference's peak.
+fn errors_of_peak(a: &[[f64; 3]], reference: &[[f64; 3]]) -> [f64; 3] {
+    std::array::from_fn(|j| {
+        let peak = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+        let err = a
+            .iter()
+            .zip(reference)
+            .map(|(x, r)| (x[j] - r[j]).abs())
+            .fold(0.0, f64::max);
+        err / peak
+    })
+}
+
+#[test]
+fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first() {
+    // Both schemes converge to the same solution (a step of 1/16 ms for the
+    // reference); halving the step divides the coupled scheme's error by
+    // about 4 (a W-method keeps its order for the block W it uses) and the
+    // split scheme's by about 2 (the aligning moment and the road-wheel
+    // angle held over the step are first-order errors). Measured: coupled
+    // 2.2e-4 / 5.4e-5 of the yaw rate's peak at 1 / 0.5 ms, split 4.6e-3 /
+    // 2.3e-3 (docs/performance.md, benchmarks/work_precision.py).
+    use armoured_vehicle::model::Integrator;
+    let run = |integrator, step_s: f64, substep_s: f64| {
+        step_steer(|p| {
+            p.sim.integrator = integrator;
+            p.sim.step_s = step_s;
+            p.steering.max_substep_s = substep_s;
+        })
+    };
+    let reference = run(Integrator::CoupledRos2, 1e-3 / 16.0, 2.5e-4);
+    let split_reference = run(Integrator::Split, 1e-3 / 16.0, 2.5e-4 / 16.0);
+    let coupled =
+        [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::CoupledRos2, h, 2.5e-4), &reference));
+    let split =
+        [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::Split, h, h / 4.0), &reference));
+    for j in 0..3 {
+        let coupled_ratio = coupled[0][j] / coupled[1][j];
+        let split_ratio = split[0][j] / split[1][j];
+        assert!(
+            (3.0..5.5).contains(&coupled_ratio),
+            "signal {j}: coupled errors {:e} / {:e}",
+            coupled[0][j],
+            coupled[1][j]
+        );
+        assert!(
+            (1.6..2.6).contains(&split_ratio),
+            "signal {j}: split errors {:e} / {:e}",
+            split[0][j],
+            split[1][j]
+        );
+        assert!(coupled[0][j] * 5.0 < split[0][j], "signal {j}");
+    }
+    // The split scheme at 1/16 ms is within its own first-order error of
+    // the coupled reference: the same solution.
+    let e = errors_of_peak(&split_reference, &reference);
+    for j in 0..3 {
+        assert!(e[j] < split[0][j] / 8.0, "signal {j}: {e:?}");
+    }
+    eprintln!("step steer, error of peak at 1 / 0.5 ms: coupled {coupled:?}, split {split:?}");
+}

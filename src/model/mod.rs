@@ -47,7 +47,7 @@ pub mod vehicle;
 pub mod vehicle_state_check;
 
 pub use params::ParamError;
-pub use vehicle::{Inputs, ModelParam, Outputs, Vehicle, VehicleParams};
+pub use vehicle::{Inputs, Integrator, ModelParam, Outputs, Vehicle, VehicleParams};
 
 /// Standard gravity, m/s^2 (ISO 80000-3 conventional value).
 pub const GRAVITY_M_S2: f64 = 9.80665;

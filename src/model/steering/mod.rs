@@ -36,7 +36,7 @@ pub use params::{steering_param, SteeringJacobian, SteeringParams};
 
 use crate::model::fastmath::{Libm, Math};
 use equations::{aux_with, rhs, Aux, Derived};
-use solver::{euler_step, rhs_only, ros2_matrix, ros2_step, Ros2Matrix};
+use solver::{euler_step, rhs_only, ros2_finish, ros2_matrix, ros2_step, Ros2Matrix};
 
 /// Number of f64 values in the steering state (see [`Steering::state`]).
 ///
@@ -163,17 +163,8 @@ impl Steering {
         if !dt_s.is_finite() || dt_s <= 0.0 {
             return;
         }
-        let finite = |v: f64| if v.is_finite() { v } else { 0.0 };
-        let input = if p.is_hands_off() {
-            finite(driver_input)
-        } else {
-            let lim = c.input_limit_rad;
-            let theta_sw = finite(driver_input).clamp(-lim, lim);
-            self.x[SW] = theta_sw;
-            self.x[SWR] = 0.0;
-            theta_sw
-        };
-        let t_align = finite(aligning_moment_nm);
+        let input = self.held_input(p, c, driver_input);
+        let t_align = finite_or_zero(aligning_moment_nm);
         let d = c.derived;
         // At rest with no input and no aligning moment the advance would
         // return the state's own bits: skip it (see `is_fixed_point`).
@@ -236,6 +227,109 @@ impl Steering {
             project(p, &d, &mut self.x);
         }
         self.aux = aux_with::<M>(p, &d, &self.x);
+    }
+
+    /// The first stage of one step of ROS2 over the steering and the vehicle
+    /// together (vehicle/step.rs): the iteration matrix I - gamma h J of
+    /// the steering's Jacobian at its state with the aligning moment
+    /// `aligning0_nm` of the step's start, k1 = (I - gamma h J)^-1 f(x0)
+    /// into `stage`, and the road-wheel angle of the second stage's
+    /// argument x0 + h k1, rad. At an exact fixed point (zero input and
+    /// moment, [`is_fixed_point`]) k1 is zero and the matrix is left to
+    /// [`Steering::coupled_end`], which needs it only if the second stage
+    /// moves the state.
+    #[inline(always)]
+    pub fn coupled_begin<M: Math>(
+        &mut self,
+        p: &SteeringParams,
+        c: &SteeringConstants,
+        h: f64,
+        driver_input: f64,
+        aligning0_nm: f64,
+        stage: &mut CoupledStage,
+    ) -> f64 {
+        let input = self.held_input(p, c, driver_input);
+        let t_align = finite_or_zero(aligning0_nm);
+        let d = &c.derived;
+        stage.h = h;
+        stage.input = input;
+        stage.t_align0 = t_align;
+        stage.state = StageState::Factored;
+        if input == 0.0 && t_align == 0.0 && is_fixed_point::<M>(p, d, &self.x, input, t_align) {
+            stage.state = StageState::AtRest;
+            return self.x[DE];
+        }
+        match ros2_matrix::<M>(&mut stage.matrix, p, d, &self.x, h, input, t_align) {
+            Some(f0) => {
+                stage.k1 = stage.matrix.solve(&f0);
+                self.x[DE] + h * stage.k1[DE]
+            }
+            None => {
+                stage.state = StageState::Failed;
+                self.x[DE]
+            }
+        }
+    }
+
+    /// The second stage and the end of the step [`Steering::coupled_begin`]
+    /// started, with the aligning moment `aligning1_nm` at the second
+    /// stage's argument: k2 = (I - gamma h J)^-1 (f(x0 + h k1) - 2 k1),
+    /// x1 = x0 + h (3/2 k1 + 1/2 k2). If the matrix was singular or the
+    /// result is not finite, the step falls back to [`Steering::advance`]'s
+    /// scheme with the start's moment held.
+    #[inline(always)]
+    pub fn coupled_end<M: Math>(
+        &mut self,
+        p: &SteeringParams,
+        c: &SteeringConstants,
+        stage: &mut CoupledStage,
+        aligning1_nm: f64,
+    ) {
+        let d = &c.derived;
+        let (h, input) = (stage.h, stage.input);
+        let t_align1 = finite_or_zero(aligning1_nm);
+        if stage.state == StageState::AtRest {
+            if t_align1 == 0.0 {
+                // f(x0 + h k1) = f(x0) = 0: the step returns x0.
+                self.aux = aux_with::<M>(p, d, &self.x);
+                return;
+            }
+            // The matrix and k1 as the first stage would have formed them
+            // (k1 is +-0, so x0 + h k1 was x0).
+            stage.state = StageState::Failed;
+            if let Some(f0) =
+                ros2_matrix::<M>(&mut stage.matrix, p, d, &self.x, h, input, stage.t_align0)
+            {
+                stage.k1 = stage.matrix.solve(&f0);
+                stage.state = StageState::Factored;
+            }
+        }
+        let x0 = self.x;
+        if stage.state == StageState::Factored {
+            if let Some(x1) = ros2_finish::<M>(p, d, &stage.matrix, &x0, &stage.k1, input, t_align1)
+            {
+                self.x = x1;
+                project(p, d, &mut self.x);
+                self.aux = aux_with::<M>(p, d, &self.x);
+                return;
+            }
+        }
+        self.integrate::<M>(p, d, h, input, stage.t_align0);
+    }
+
+    /// The driver's input as the equations take it, the held steering
+    /// wheel set to it (clamped) when the driver holds the wheel.
+    #[inline(always)]
+    fn held_input(&mut self, p: &SteeringParams, c: &SteeringConstants, driver_input: f64) -> f64 {
+        if p.is_hands_off() {
+            finite_or_zero(driver_input)
+        } else {
+            let lim = c.input_limit_rad;
+            let theta_sw = finite_or_zero(driver_input).clamp(-lim, lim);
+            self.x[SW] = theta_sw;
+            self.x[SWR] = 0.0;
+            theta_sw
+        }
     }
 
     /// Road-wheel steer angle delta_f produced by the linkage, rad (ISO, + = left).
@@ -308,6 +402,53 @@ impl Steering {
             torsion_bar_torque_nm: s[N],
             assist_torque_nm: s[N + 1],
         };
+    }
+}
+
+/// Non-finite inputs are taken as zero.
+#[inline(always)]
+fn finite_or_zero(v: f64) -> f64 {
+    if v.is_finite() {
+        v
+    } else {
+        0.0
+    }
+}
+
+/// Where a coupled step stands after [`Steering::coupled_begin`].
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum StageState {
+    /// The matrix is factorised and k1 solved.
+    Factored,
+    /// At an exact fixed point: k1 = 0, no matrix yet.
+    AtRest,
+    /// The matrix is singular: the step falls back to the split scheme.
+    Failed,
+}
+
+/// The steering's part of one coupled ROS2 step between its two stages
+/// (storage on the caller's stack, filled in place).
+pub struct CoupledStage {
+    matrix: Ros2Matrix,
+    k1: [f64; N],
+    h: f64,
+    input: f64,
+    t_align0: f64,
+    state: StageState,
+}
+
+impl CoupledStage {
+    /// Storage for [`Steering::coupled_begin`] to fill.
+    #[inline(always)]
+    pub fn storage() -> Self {
+        CoupledStage {
+            matrix: Ros2Matrix::storage(),
+            k1: [0.0; N],
+            h: 0.0,
+            input: 0.0,
+            t_align0: 0.0,
+            state: StageState::Failed,
+        }
     }
 }
 

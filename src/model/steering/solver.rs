@@ -390,6 +390,12 @@ impl Ros2Matrix {
             h: 0.0,
         }
     }
+
+    /// Solves (I - gamma h J) k = b.
+    #[inline(always)]
+    pub(super) fn solve(&self, b: &[f64; N]) -> [f64; N] {
+        self.factors.solve(b)
+    }
 }
 
 /// Evaluates f and the Jacobian at `x` and factorises I - gamma h J into
@@ -453,6 +459,38 @@ pub(super) fn ros2_step<M: Math>(
     } else {
         None
     }
+}
+
+/// The end of a ROS2 step whose first stage `k1` = W^-1 f(x) is known:
+/// k2 = W^-1 (f(x + h k1) - 2 k1), x + h (3/2 k1 + 1/2 k2), the same
+/// arithmetic as [`ros2_step`]; None if the result is not finite.
+#[inline(always)]
+pub(super) fn ros2_finish<M: Math>(
+    p: &SteeringParams,
+    d: &Derived,
+    lu: &Ros2Matrix,
+    x: &[f64; N],
+    k1: &[f64; N],
+    theta_sw: f64,
+    t_align: f64,
+) -> Option<[f64; N]> {
+    let h = lu.h;
+    let mut j = [[0.0; N]; N];
+    let mut x1 = [0.0; N];
+    for i in 0..N {
+        x1[i] = x[i] + h * k1[i];
+    }
+    let (f1, _) = rhs_with::<M, false>(p, d, &x1, theta_sw, t_align, &mut j);
+    let mut b2 = [0.0; N];
+    for i in 0..N {
+        b2[i] = f1[i] - 2.0 * k1[i];
+    }
+    let k2 = lu.factors.solve(&b2);
+    let mut xn = [0.0; N];
+    for i in 0..N {
+        xn[i] = x[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
+    }
+    all_finite(&xn).then_some(xn)
 }
 
 /// f(x) alone, for the substeps that reuse a [`Ros2Matrix`].

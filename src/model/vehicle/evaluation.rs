@@ -24,7 +24,7 @@ use super::derivative::{Forces, StepInputs, WheelForces};
 use super::{Inputs, State, StepError, Vehicle};
 #[allow(unused_imports)]
 use crate::model::fastmath::{Fast, Libm, Math};
-use crate::model::steering::{Steering, SteeringConstants, SteeringParams};
+use crate::model::steering::{CoupledStage, Steering, SteeringConstants, SteeringParams};
 use crate::model::tyre::TyreLoads4;
 
 /// Evaluation of the model's elementary functions (atan, sin, cos, exp)
@@ -44,6 +44,26 @@ pub enum Evaluation {
     /// give the same bits (no fused multiply-add in either), which
     /// tests/paper_accuracy.rs checks through this variant.
     FastBaseline,
+}
+
+/// How one step advances the vehicle's 27 states and the steering's 11.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// The scheme of the first releases, kept as a check: the steering
+    /// first by its own ROS2 substeps (`steering.max_substep`) with the
+    /// aligning moment of the step's start held, then RK4 on the vehicle
+    /// with the new road-wheel angle held. The splitting makes it first
+    /// order in the step for the coupled system.
+    #[default]
+    Split,
+    /// One step of the second-order Rosenbrock-W method ROS2 (Verwer et al.
+    /// 1999) over all 38 states with W = diag(J_steering, 0): the stiff
+    /// steering linearly implicit through its analytic Jacobian, the
+    /// vehicle explicit (on its block the method is Heun's explicit
+    /// trapezoidal rule), each stage seeing the other subsystem's stage
+    /// values. A W-method keeps its order for any W, so the coupled system
+    /// is integrated to second order (docs/performance.md, work-precision).
+    CoupledRos2,
 }
 
 pub(super) fn cpu_has_avx2() -> bool {
@@ -135,6 +155,36 @@ kernel! {
         aligning_nm: f64,
     ) -> () {
         steering.advance_prepared::<M>(p, c, dt_s, driver_input, aligning_nm)
+    }
+}
+
+kernel! {
+    /// The first stage of the coupled step's steering
+    /// ([`crate::model::steering::Steering::coupled_begin`]).
+    coupled_steering_begin<M>(
+        steering: &mut Steering,
+        p: &SteeringParams,
+        c: &SteeringConstants,
+        dt_s: f64,
+        driver_input: f64,
+        aligning_nm: f64,
+        stage: &mut CoupledStage,
+    ) -> f64 {
+        steering.coupled_begin::<M>(p, c, dt_s, driver_input, aligning_nm, stage)
+    }
+}
+
+kernel! {
+    /// The end of the coupled step's steering
+    /// ([`crate::model::steering::Steering::coupled_end`]).
+    coupled_steering_end<M>(
+        steering: &mut Steering,
+        p: &SteeringParams,
+        c: &SteeringConstants,
+        stage: &mut CoupledStage,
+        aligning_nm: f64,
+    ) -> () {
+        steering.coupled_end::<M>(p, c, stage, aligning_nm)
     }
 }
 

@@ -35,7 +35,7 @@ mod summary;
 
 pub use crate::model::handling::YawMoments;
 pub use error::{StepError, TipAxis};
-pub use evaluation::Evaluation;
+pub use evaluation::{Evaluation, Integrator};
 pub use inputs::Inputs;
 pub use outputs::Outputs;
 pub use params::{sim_param, ModelParam, SimParams, VehicleParams};

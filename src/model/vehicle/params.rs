@@ -2,7 +2,7 @@
 //! the integration settings, and the registry of every parameter
 //! ([`ModelParam`]).
 
-use super::Evaluation;
+use super::{Evaluation, Integrator};
 use crate::model::gun::{Ammunition, GunParams};
 use crate::model::handling::HandlingParams;
 use crate::model::kingpin::KingpinParams;
@@ -36,7 +36,10 @@ param_struct! {
         plain {
             /// How the elementary functions and the tyres' peak slips are
             /// evaluated (not an FMU parameter: the FMU always runs `Fast`).
-            evaluation: Evaluation = Evaluation::Fast
+            evaluation: Evaluation = Evaluation::Fast,
+            /// How the vehicle and the steering are advanced together over
+            /// a step (not an FMU parameter).
+            integrator: Integrator = Integrator::Split
         }
         /// Initial forward speed, m/s: the throttle is held at its cruise
         /// torque (and the optional governor's set speed). Default 40 km/h,

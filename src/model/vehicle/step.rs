@@ -4,13 +4,15 @@
 //! other 27 states, the checks for divergence and tip-over that roll the
 //! step back, and the running summary at the new state).
 
-use super::derivative::StepInputs;
+use super::derivative::{StepInputs, WheelForces};
 use super::evaluation as kernels;
 use super::inputs::INPUTS;
-use super::{idx, Inputs, State, StepError, TipAxis, TyresAtState, Vehicle};
+use super::{idx, Inputs, Integrator, State, StepError, TipAxis, TyresAtState, Vehicle};
 use crate::model::all_finite;
 use crate::model::fastmath::Math;
+use crate::model::gun::FiringState;
 use crate::model::rollover::TipEdge;
+use crate::model::steering::{CoupledStage, Steering};
 
 impl Vehicle {
     /// Advances to `t_end_s` with internal fixed steps of `params.sim.step_s`,
@@ -121,52 +123,88 @@ impl Vehicle {
         }
     }
 
-    /// [`Vehicle::step`] with the functions of `M`.
+    /// [`Vehicle::step`] with the functions of `M`, by the scheme of
+    /// `sim.integrator`.
     #[inline(always)]
     pub(super) fn step_with<M: Math>(
         &mut self,
         dt_s: f64,
         inputs: &Inputs,
     ) -> Result<(), StepError> {
-        let saved_steering = self.steering.clone();
-        let saved_firing = self.firing.clone();
+        match self.params.sim.integrator {
+            Integrator::Split => self.step_split::<M>(dt_s, inputs),
+            Integrator::CoupledRos2 => self.step_coupled::<M>(dt_s, inputs),
+        }
+    }
 
-        let start = StepInputs {
+    /// The front tyres' moments about the steering axes, N m: their
+    /// aligning moments and the moments of caster and kingpin inclination.
+    #[inline(always)]
+    fn front_aligning_nm(&self, w: &WheelForces, road_wheel_angle_rad: f64) -> f64 {
+        w.tyre.mz_nm[0]
+            + w.tyre.mz_nm[1]
+            + self.derived.kingpin.moment_nm(
+                road_wheel_angle_rad,
+                [w.tyre.fy_n[0], w.tyre.fy_n[1]],
+                [w.normal_load_n[0], w.normal_load_n[1]],
+            )
+    }
+
+    /// The driver's input the steering takes: the hand torque in hands-off
+    /// mode, else the steering-wheel angle.
+    #[inline(always)]
+    fn driver_input(&self, inputs: &Inputs) -> f64 {
+        if self.params.steering.is_hands_off() {
+            inputs.steering_wheel_torque_nm
+        } else {
+            inputs.steering_wheel_angle_rad
+        }
+    }
+
+    /// The inputs of a step from its start, the recoil as the step's mean
+    /// force: that delivers each shot's impulse exactly, wherever the
+    /// pulse's edges fall against the step.
+    #[inline(always)]
+    fn step_inputs(&mut self, dt_s: f64, inputs: &Inputs) -> StepInputs {
+        let impulse = self.firing.impulse_over_step_n_s(
+            &self.params.gun.ammunition,
+            inputs.fire_trigger,
+            self.time_s,
+            dt_s,
+        );
+        StepInputs {
             road_wheel_angle_rad: self.road_wheel_angle_rad(inputs),
-            recoil_force_n: 0.0,
+            recoil_force_n: impulse / dt_s,
             turret_bearing_rad: inputs.turret_bearing_rad,
             brake_torque_nm: inputs.brake_torque_nm,
-        };
+        }
+    }
+
+    /// [`Integrator::Split`]: the steering by its own ROS2 substeps with
+    /// the aligning moment of the step start, then RK4 on the rest with the
+    /// road-wheel angle and the recoil force held over the step.
+    #[inline(always)]
+    fn step_split<M: Math>(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
+        let saved = (self.steering.clone(), self.firing.clone());
+        let start_angle = self.road_wheel_angle_rad(inputs);
         // Only the front tyres enter the steering: their loads and forces,
         // those the last step left if the road-wheel angle is theirs.
         let evaluated;
-        let f0 = match self.tyres_now.at(start.road_wheel_angle_rad) {
+        let f0 = match self.tyres_now.at(start_angle) {
             Some(w) => w,
             None => {
                 evaluated = kernels::tyres::run::<M>(
                     self.derived.use_avx2,
                     self,
                     &self.x,
-                    M::sin_cos(start.road_wheel_angle_rad),
+                    M::sin_cos(start_angle),
                     None,
                 );
                 &evaluated
             }
         };
-        // The road wheels feel the tyres' aligning moments and the moments
-        // of caster and kingpin inclination about their steering axes.
-        let front_aligning_nm = f0.tyre.mz_nm[0]
-            + f0.tyre.mz_nm[1]
-            + self.derived.kingpin.moment_nm(
-                start.road_wheel_angle_rad,
-                [f0.tyre.fy_n[0], f0.tyre.fy_n[1]],
-                [f0.normal_load_n[0], f0.normal_load_n[1]],
-            );
-        let driver_input = if self.params.steering.is_hands_off() {
-            inputs.steering_wheel_torque_nm
-        } else {
-            inputs.steering_wheel_angle_rad
-        };
+        let front_aligning_nm = self.front_aligning_nm(f0, start_angle);
+        let driver_input = self.driver_input(inputs);
         kernels::advance_steering::run::<M>(
             self.derived.use_avx2,
             &mut self.steering,
@@ -176,20 +214,7 @@ impl Vehicle {
             driver_input,
             front_aligning_nm,
         );
-
-        // The step-mean force delivers each shot's impulse exactly, wherever
-        // the pulse's edges fall against the step.
-        let impulse = self.firing.impulse_over_step_n_s(
-            &self.params.gun.ammunition,
-            inputs.fire_trigger,
-            self.time_s,
-            dt_s,
-        );
-        let u = StepInputs {
-            road_wheel_angle_rad: self.road_wheel_angle_rad(inputs),
-            recoil_force_n: impulse / dt_s,
-            ..start
-        };
+        let u = self.step_inputs(dt_s, inputs);
 
         // The road-wheel angle is held over the step: one sine and cosine.
         let sc = M::sin_cos(u.road_wheel_angle_rad);
@@ -212,11 +237,106 @@ impl Vehicle {
         let k4 =
             kernels::derivative::run::<M>(self.derived.use_avx2, self, &(x0 + k3 * dt_s), &u, sc);
         let x1 = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0);
+        // The steering has not moved since u's angle was taken.
+        self.commit_step::<M>(x1, dt_s, &u, sc, inputs, saved)
+    }
 
+    /// [`Integrator::CoupledRos2`]: one ROS2 step over all states, W =
+    /// diag(J_steering, 0). Stage 1 at the state (the tyres of the last
+    /// step's end, the same evaluation): the vehicle's k1 = f(x0), the
+    /// steering's k1 = (I - gamma h J)^-1 f(x0) with the aligning moment
+    /// there. Stage 2 at x0 + h k1 (the vehicle's tyres at the steering's
+    /// stage road-wheel angle, whose aligning moment the steering's second
+    /// stage takes). The vehicle ends at x0 + h/2 (k1 + k2) (Heun), the
+    /// steering at x0 + h (3/2 k1 + 1/2 k2). The inputs are held over the
+    /// step (they change at communication points, which are step edges),
+    /// the recoil is the step's mean force (the exact impulse; the error of
+    /// the mean is third order per step where the pulse is smooth and
+    /// second order only in the two steps holding its edges, so the
+    /// method's second order holds).
+    #[inline(always)]
+    fn step_coupled<M: Math>(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
+        let saved = (self.steering.clone(), self.firing.clone());
+        let u0 = self.step_inputs(dt_s, inputs);
+        let sc0 = M::sin_cos(u0.road_wheel_angle_rad);
+        let x0 = self.x;
+        let evaluated;
+        let w0 = match self.tyres_now.at(u0.road_wheel_angle_rad) {
+            Some(w) => w,
+            None => {
+                evaluated = kernels::tyres::run::<M>(self.derived.use_avx2, self, &x0, sc0, None);
+                &evaluated
+            }
+        };
+        let k1 = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x0, &u0, w0);
+        let aligning0_nm = self.front_aligning_nm(w0, u0.road_wheel_angle_rad);
+        let driver_input = self.driver_input(inputs);
+        let mut stage = CoupledStage::storage();
+        let steer_stage = kernels::coupled_steering_begin::run::<M>(
+            self.derived.use_avx2,
+            &mut self.steering,
+            &self.params.steering,
+            &self.derived.steering,
+            dt_s,
+            driver_input,
+            aligning0_nm,
+            &mut stage,
+        );
+        let u2 = StepInputs {
+            road_wheel_angle_rad: steer_stage + inputs.afs_road_wheel_angle_rad,
+            ..u0
+        };
+        let x2 = x0 + k1 * dt_s;
+        let w2 = kernels::tyres::run::<M>(
+            self.derived.use_avx2,
+            self,
+            &x2,
+            M::sin_cos(u2.road_wheel_angle_rad),
+            None,
+        );
+        let k2 = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x2, &u2, &w2);
+        let aligning2_nm = self.front_aligning_nm(&w2, u2.road_wheel_angle_rad);
+        kernels::coupled_steering_end::run::<M>(
+            self.derived.use_avx2,
+            &mut self.steering,
+            &self.params.steering,
+            &self.derived.steering,
+            &mut stage,
+            aligning2_nm,
+        );
+        let x1 = x0 + (k1 + k2) * (0.5 * dt_s);
+        let end_angle = self.road_wheel_angle_rad(inputs);
+        let sc1 = if end_angle.to_bits() == u0.road_wheel_angle_rad.to_bits() {
+            sc0
+        } else {
+            M::sin_cos(end_angle)
+        };
+        let u1 = StepInputs {
+            road_wheel_angle_rad: end_angle,
+            ..u0
+        };
+        self.commit_step::<M>(x1, dt_s, &u1, sc1, inputs, saved)
+    }
+
+    /// The end of a step to `x1` with the inputs `u` (the road-wheel angle
+    /// of the steering's new state, sine and cosine `sc`): the checks for
+    /// divergence and tip-over that roll the step back to the saved
+    /// steering and firing state, the tyres at the new state (the next
+    /// step's first stage) and the running summary.
+    #[inline(always)]
+    fn commit_step<M: Math>(
+        &mut self,
+        x1: State,
+        dt_s: f64,
+        u: &StepInputs,
+        sc: (f64, f64),
+        inputs: &Inputs,
+        saved: (Steering, FiringState),
+    ) -> Result<(), StepError> {
+        let x0 = &self.x;
         let steering_ok = all_finite(&self.steering.state());
         if !all_finite(x1.as_slice()) || !steering_ok {
-            self.steering = saved_steering;
-            self.firing = saved_firing;
+            (self.steering, self.firing) = saved;
             return Err(StepError::Diverged {
                 time_s: self.time_s,
             });
@@ -225,9 +345,8 @@ impl Vehicle {
         // line of the outer contact points over this step, moving outwards.
         let d = &self.derived;
         let after = d.stability(&self.params, &x1);
-        if let Some(edge) = after.tipped_since(&d.stability(&self.params, &x0)) {
-            self.steering = saved_steering;
-            self.firing = saved_firing;
+        if let Some(edge) = after.tipped_since(&d.stability(&self.params, x0)) {
+            (self.steering, self.firing) = saved;
             let time_s = self.time_s + dt_s;
             self.tip_over_time_s = Some(time_s);
             let axis = match edge {
@@ -247,13 +366,11 @@ impl Vehicle {
         self.last_recoil_force_n = u.recoil_force_n;
         self.last_inputs = *inputs;
         self.time_s += dt_s;
-        // The steering has not moved since u's angle was taken.
-        let angle = u.road_wheel_angle_rad;
         let (wheels, loads) =
             kernels::tyres_and_loads::run::<M>(self.derived.use_avx2, self, &self.x, sc);
         self.tyres_now = TyresAtState {
             valid: true,
-            road_wheel_angle_bits: angle.to_bits(),
+            road_wheel_angle_bits: u.road_wheel_angle_rad.to_bits(),
             wheels,
             loads,
         };
