@@ -4,7 +4,7 @@
 //! communication point as CSV on stdout.
 //!
 //! ```text
-//! cargo run --release --example work_precision -- CASE [--integrator split|coupled]
+//! cargo run --release --example work_precision -- CASE [--integrator split|coupled-heun|coupled-rk3|coupled-rk4]
 //!     [--step-s 0.001] [--steering-substep-s 0.00025]
 //! ```
 //!
@@ -141,7 +141,9 @@ fn main() -> ExitCode {
             "--integrator" => {
                 params.sim.integrator = match v.as_str() {
                     "split" => Integrator::Split,
-                    "coupled" => Integrator::CoupledRos2,
+                    "coupled-heun" => Integrator::CoupledHeun,
+                    "coupled-rk3" => Integrator::CoupledRk3,
+                    "coupled-rk4" => Integrator::CoupledRk4,
                     other => {
                         eprintln!("work_precision: unknown integrator {other}");
                         return ExitCode::FAILURE;

@@ -1,8 +1,11 @@
 //! The fast evaluation (polynomial kernels, tabulated peak slips) against
 //! the reference evaluation (libm, Newton at every tyre call) on the
 //! paper's eight firing cases: issue 12 allows at most 1e-6 relative; the
-//! bound asserted here is 1e-10 (3.2e-11 measured, a slip ratio of the
-//! 40 km/h 75 mm broadside; printed with `-- --nocapture`). Before the
+//! bound asserted here is 1e-9 (1.7e-10 measured with the coupled RK4 +
+//! ROS2 integrator, a slip ratio of the 40 km/h 75 mm broadside through a
+//! wheel's touchdown; 3.2e-11 under 1e-10 with the split scheme, whose
+//! single end-of-step road-wheel angle kept the two evaluations' tyre
+//! inputs closer; printed with `-- --nocapture`). Before the
 //! exact large-angle ride with its stops, tyre damping and rim (issue 21) it
 //! was 8.7e-13 under a bound of 1e-11: a wheel that lifts and lands again
 //! carries the last-bit differences of the two evaluations through its
@@ -16,12 +19,13 @@
 
 use armoured_vehicle::model::steering::SteeringJacobian;
 use armoured_vehicle::model::vehicle::Evaluation;
+use armoured_vehicle::model::Integrator;
 use armoured_vehicle::model::{Inputs, Outputs, Vehicle, VehicleParams};
 use armoured_vehicle::study::{
     paper_cases, run_case, FiringCase, DURATION_S, FIRE_TIME_S, SAMPLE_STEP_S,
 };
 
-const BOUND: f64 = 1e-10;
+const BOUND: f64 = 1e-9;
 
 fn signals(o: &Outputs) -> Vec<(&'static str, f64)> {
     let mut s = vec![
@@ -183,7 +187,8 @@ fn worst_relative(a: &[Outputs], reference: &[Outputs]) -> (f64, &'static str) {
 
 #[test]
 fn coarser_steering_substeps_stay_within_their_stated_error() {
-    // The faster, less accurate option (the FMU's steering.max_substep): two
+    // The split integrator's steering substeps (the coupled default takes
+    // one ROS2 step per vehicle step). The faster, less accurate option (the FMU's steering.max_substep): two
     // substeps of 0.5 ms or one of 1 ms per vehicle step instead of four of
     // 0.25 ms. Measured after issue 21's physics (a wheel lifts and lands
     // on its stops and damped tyre in the 75 mm broadsides): at most 5.6e-3
@@ -192,9 +197,12 @@ fn coarser_steering_substeps_stay_within_their_stated_error() {
     // in SteeringParams::max_substep_s.
     let mut worst = [0.0f64; 2];
     for (case, _) in paper_cases() {
-        let default = trajectory(&case, Evaluation::Fast);
+        let default = trajectory_with(&case, Evaluation::Fast, |p| {
+            p.sim.integrator = Integrator::Split
+        });
         for (k, (substep_s, bound)) in [(5e-4, 1e-2), (1e-3, 5e-2)].into_iter().enumerate() {
             let coarse = trajectory_with(&case, Evaluation::Fast, |p| {
+                p.sim.integrator = Integrator::Split;
                 p.steering.max_substep_s = substep_s
             });
             let (w, name) = worst_relative(&coarse, &default);
@@ -214,7 +222,7 @@ fn coarser_steering_substeps_stay_within_their_stated_error() {
 
 #[test]
 fn the_shared_steering_jacobian_changes_the_paper_cases_by_its_stated_error() {
-    // The steering's ROS2 substeps of one 1 ms vehicle step share the
+    // The split integrator's option. The steering's ROS2 substeps of one 1 ms vehicle step share the
     // factorisation of the first substep's Jacobian (a W-method, still of
     // order 2); the method as first written factorised at every substep.
     // Measured on the eight cases after issue 21's physics: the road-wheel
@@ -226,9 +234,12 @@ fn the_shared_steering_jacobian_changes_the_paper_cases_by_its_stated_error() {
     const STEERED: [&str; 2] = ["road_wheel_angle", "slip_angle"];
     let mut worst = [(0.0f64, ""); 2];
     for (case, _) in paper_cases() {
-        let shared = trajectory(&case, Evaluation::Fast);
+        let shared = trajectory_with(&case, Evaluation::Fast, |p| {
+            p.sim.integrator = Integrator::Split
+        });
         for evaluation in [Evaluation::Fast, Evaluation::Reference] {
             let per_substep = trajectory_with(&case, evaluation, |p| {
+                p.sim.integrator = Integrator::Split;
                 p.steering.jacobian = SteeringJacobian::PerSubstep
             });
             for (k, (w, name)) in relative_differences(&shared, &per_substep)
@@ -298,13 +309,12 @@ fn errors_of_peak(a: &[[f64; 3]], reference: &[[f64; 3]]) -> [f64; 3] {
 #[test]
 fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first() {
     // Both schemes converge to the same solution (a step of 1/16 ms for the
-    // reference); halving the step divides the coupled scheme's error by
-    // about 4 (a W-method keeps its order for the block W it uses) and the
+    // reference); halving the step divides the coupled scheme's (the
+    // default, RK4 + ROS2) error by about 4 (second order) and the
     // split scheme's by about 2 (the aligning moment and the road-wheel
     // angle held over the step are first-order errors). Measured: coupled
-    // 2.2e-4 / 5.4e-5 of the yaw rate's peak at 1 / 0.5 ms, split 4.6e-3 /
+    // 2.2e-4 / 5.6e-5 of the yaw rate's peak at 1 / 0.5 ms, split 4.6e-3 /
     // 2.3e-3 (docs/performance.md, benchmarks/work_precision.py).
-    use armoured_vehicle::model::Integrator;
     let run = |integrator, step_s: f64, substep_s: f64| {
         step_steer(|p| {
             p.sim.integrator = integrator;
@@ -312,10 +322,10 @@ fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first()
             p.steering.max_substep_s = substep_s;
         })
     };
-    let reference = run(Integrator::CoupledRos2, 1e-3 / 16.0, 2.5e-4);
+    let reference = run(Integrator::CoupledRk4, 1e-3 / 16.0, 2.5e-4);
     let split_reference = run(Integrator::Split, 1e-3 / 16.0, 2.5e-4 / 16.0);
     let coupled =
-        [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::CoupledRos2, h, 2.5e-4), &reference));
+        [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::CoupledRk4, h, 2.5e-4), &reference));
     let split =
         [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::Split, h, h / 4.0), &reference));
     for j in 0..3 {

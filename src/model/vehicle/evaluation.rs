@@ -54,7 +54,6 @@ pub enum Integrator {
     /// aligning moment of the step's start held, then RK4 on the vehicle
     /// with the new road-wheel angle held. The splitting makes it first
     /// order in the step for the coupled system.
-    #[default]
     Split,
     /// One step of the second-order Rosenbrock-W method ROS2 (Verwer et al.
     /// 1999) over all 38 states with W = diag(J_steering, 0): the stiff
@@ -62,8 +61,21 @@ pub enum Integrator {
     /// vehicle explicit (on its block the method is Heun's explicit
     /// trapezoidal rule), each stage seeing the other subsystem's stage
     /// values. A W-method keeps its order for any W, so the coupled system
-    /// is integrated to second order (docs/performance.md, work-precision).
-    CoupledRos2,
+    /// is integrated to second order; but Heun's stability interval on the
+    /// real axis, [-2, 0], is too short for the tyre and wheel modes at
+    /// 1 ms while a wheel is off the ground (docs/performance.md).
+    CoupledHeun,
+    /// The steering's ROS2 step of [`Integrator::CoupledHeun`] with the
+    /// vehicle by Kutta's third-order method, the road-wheel angle linear
+    /// over the step to the steering's stage value and the steering's
+    /// second stage fed from the vehicle's last stage: second order for the
+    /// coupled system, RK3's stability interval [-2.51, 0].
+    CoupledRk3,
+    /// [`Integrator::CoupledRk3`] with the classical RK4 for the vehicle
+    /// (stability interval [-2.79, 0]): the default, chosen from the
+    /// work-precision diagram (docs/performance.md).
+    #[default]
+    CoupledRk4,
 }
 
 pub(super) fn cpu_has_avx2() -> bool {

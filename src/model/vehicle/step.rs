@@ -1,8 +1,9 @@
 //! The step: [`Vehicle::advance_to`] in fixed internal steps, and one step
-//! (the steering by its own scheme with the aligning moment of the step's
-//! start, the shot's impulse as the step's mean recoil force, RK4 on the
-//! other 27 states, the checks for divergence and tip-over that roll the
-//! step back, and the running summary at the new state).
+//! by the scheme of `sim.integrator` (the vehicle's 27 states by an
+//! explicit Runge-Kutta method and the steering's 11 by ROS2, coupled stage
+//! by stage, or the split scheme of the first releases), the shot's impulse
+//! as the step's mean recoil force, the checks for divergence and tip-over
+//! that roll the step back, and the running summary at the new state).
 
 use super::derivative::{StepInputs, WheelForces};
 use super::evaluation as kernels;
@@ -65,9 +66,9 @@ impl Vehicle {
         }
     }
 
-    /// One integration step of `dt_s`: steering (its own stiff-aware scheme)
-    /// with the aligning moment of the step start, then RK4 on the rest with
-    /// the road-wheel angle and the recoil force held over the step.
+    /// One integration step of `dt_s` by `sim.integrator` ([`Integrator`]:
+    /// by default the vehicle's RK4 and the steering's ROS2 coupled stage
+    /// by stage).
     pub(super) fn step(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
         kernels::step::evaluate(
             self.params.sim.evaluation,
@@ -133,7 +134,9 @@ impl Vehicle {
     ) -> Result<(), StepError> {
         match self.params.sim.integrator {
             Integrator::Split => self.step_split::<M>(dt_s, inputs),
-            Integrator::CoupledRos2 => self.step_coupled::<M>(dt_s, inputs),
+            Integrator::CoupledHeun => self.step_coupled::<M>(dt_s, inputs),
+            Integrator::CoupledRk3 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &KUTTA3),
+            Integrator::CoupledRk4 => self.step_coupled_rk::<M, 4>(dt_s, inputs, &RK4),
         }
     }
 
@@ -241,7 +244,7 @@ impl Vehicle {
         self.commit_step::<M>(x1, dt_s, &u, sc, inputs, saved)
     }
 
-    /// [`Integrator::CoupledRos2`]: one ROS2 step over all states, W =
+    /// [`Integrator::CoupledHeun`]: one ROS2 step over all states, W =
     /// diag(J_steering, 0). Stage 1 at the state (the tyres of the last
     /// step's end, the same evaluation): the vehicle's k1 = f(x0), the
     /// steering's k1 = (I - gamma h J)^-1 f(x0) with the aligning moment
@@ -307,6 +310,111 @@ impl Vehicle {
         let x1 = x0 + (k1 + k2) * (0.5 * dt_s);
         let end_angle = self.road_wheel_angle_rad(inputs);
         let sc1 = if end_angle.to_bits() == u0.road_wheel_angle_rad.to_bits() {
+            sc0
+        } else {
+            M::sin_cos(end_angle)
+        };
+        let u1 = StepInputs {
+            road_wheel_angle_rad: end_angle,
+            ..u0
+        };
+        self.commit_step::<M>(x1, dt_s, &u1, sc1, inputs, saved)
+    }
+
+    /// [`Integrator::CoupledRk3`] and [`Integrator::CoupledRk4`]: the
+    /// steering's ROS2 step of [`Integrator::CoupledHeun`], the vehicle by
+    /// the explicit Runge-Kutta method `rk` (its last stage at c = 1) with
+    /// the road-wheel angle linear over the step from the state's to the
+    /// steering's second-stage argument's (second-order accurate), the
+    /// steering's second stage taking the aligning moment of the vehicle's
+    /// last stage (an O(h^2) accurate argument where the W-method has
+    /// x0 + h f(x0): the local error stays third order, the method second
+    /// order for the coupled system), and the vehicle keeps the wide
+    /// stability interval of RK3 or RK4 on the real axis.
+    #[inline(always)]
+    fn step_coupled_rk<M: Math, const S: usize>(
+        &mut self,
+        dt_s: f64,
+        inputs: &Inputs,
+        rk: &ExplicitRk<S>,
+    ) -> Result<(), StepError> {
+        let saved = (self.steering.clone(), self.firing.clone());
+        let u0 = self.step_inputs(dt_s, inputs);
+        let angle0 = u0.road_wheel_angle_rad;
+        let sc0 = M::sin_cos(angle0);
+        let x0 = self.x;
+        let mut k = [State::zeros(); S];
+        let mut stage = CoupledStage::storage();
+        let angle_end = {
+            let evaluated;
+            let w0 = match self.tyres_now.at(angle0) {
+                Some(w) => w,
+                None => {
+                    evaluated =
+                        kernels::tyres::run::<M>(self.derived.use_avx2, self, &x0, sc0, None);
+                    &evaluated
+                }
+            };
+            k[0] = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x0, &u0, w0);
+            let aligning0_nm = self.front_aligning_nm(w0, angle0);
+            let driver_input = self.driver_input(inputs);
+            let steer_stage = kernels::coupled_steering_begin::run::<M>(
+                self.derived.use_avx2,
+                &mut self.steering,
+                &self.params.steering,
+                &self.derived.steering,
+                dt_s,
+                driver_input,
+                aligning0_nm,
+                &mut stage,
+            );
+            steer_stage + inputs.afs_road_wheel_angle_rad
+        };
+        let mut aligning_end_nm = 0.0;
+        let mut last_sc = (f64::NAN, f64::NAN);
+        let mut last_c = f64::NAN;
+        for i in 1..S {
+            let mut xi = x0;
+            for (j, kj) in k.iter().enumerate().take(i) {
+                if rk.a[i][j] != 0.0 {
+                    xi += *kj * (rk.a[i][j] * dt_s);
+                }
+            }
+            let angle = if rk.c[i] == 1.0 {
+                angle_end
+            } else {
+                angle0 + rk.c[i] * (angle_end - angle0)
+            };
+            if rk.c[i] != last_c {
+                last_sc = M::sin_cos(angle);
+                last_c = rk.c[i];
+            }
+            let ui = StepInputs {
+                road_wheel_angle_rad: angle,
+                ..u0
+            };
+            let wi = kernels::tyres::run::<M>(self.derived.use_avx2, self, &xi, last_sc, None);
+            k[i] =
+                kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &xi, &ui, &wi);
+            if i == S - 1 {
+                aligning_end_nm = self.front_aligning_nm(&wi, angle);
+            }
+        }
+        kernels::coupled_steering_end::run::<M>(
+            self.derived.use_avx2,
+            &mut self.steering,
+            &self.params.steering,
+            &self.derived.steering,
+            &mut stage,
+            aligning_end_nm,
+        );
+        let mut sum = k[0] * rk.b[0];
+        for (ki, bi) in k.iter().zip(&rk.b).skip(1) {
+            sum += *ki * *bi;
+        }
+        let x1 = x0 + sum * dt_s;
+        let end_angle = self.road_wheel_angle_rad(inputs);
+        let sc1 = if end_angle.to_bits() == angle0.to_bits() {
             sc0
         } else {
             M::sin_cos(end_angle)
@@ -399,3 +507,31 @@ pub(super) fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
     }
     Ok(())
 }
+
+/// An explicit Runge-Kutta method of `S` stages: nodes, coefficients,
+/// weights.
+struct ExplicitRk<const S: usize> {
+    c: [f64; S],
+    a: [[f64; S]; S],
+    b: [f64; S],
+}
+
+/// Kutta's third-order method (Hairer, Norsett, Wanner, Solving ODEs I,
+/// table II.1.1): stability interval [-2.51, 0] on the real axis.
+const KUTTA3: ExplicitRk<3> = ExplicitRk {
+    c: [0.0, 0.5, 1.0],
+    a: [[0.0; 3], [0.5, 0.0, 0.0], [-1.0, 2.0, 0.0]],
+    b: [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+};
+
+/// The classical fourth-order method: stability interval [-2.79, 0].
+const RK4: ExplicitRk<4> = ExplicitRk {
+    c: [0.0, 0.5, 0.5, 1.0],
+    a: [
+        [0.0; 4],
+        [0.5, 0.0, 0.0, 0.0],
+        [0.0, 0.5, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+    ],
+    b: [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+};
