@@ -9,8 +9,7 @@
 # FMU defaults to the built target/fmu/ArmouredVehicle.fmu (or under
 # $CARGO_TARGET_DIR). Prints one line per mode (loop: setBoolean + doStep +
 # getReal of the 19 Real outputs; dostep: fmi2DoStep alone, which leaves the
-# outputs to the first read after the step; loop with the
-# parameter steering.max_substep at 0.5 ms) and with --top N the N functions with the largest
+# outputs to the first read after the step) and with --top N the N functions with the largest
 # inclusive share of the doStep count.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -38,9 +37,9 @@ EOF
 guid="$(sed -n 's/^pub const GUID: &str = "\(.*\)";/\1/p' "$root/src/fmi_core/variables/mod.rs")"
 gcc -std=c11 -O2 -Wall -Wextra -Werror -o "$work/host" "$here/callgrind_step.c" -ldl
 steps=5000
-# mode[:steering substep]: the default run and the faster, less accurate
-# steering option (0.5 ms substeps) for the whole host loop.
-for run in loop dostep loop:5e-4; do
+# mode[:steering substep]: the default run (the steering substep, a
+# parameter of the split integrator only, is the host's optional argument).
+for run in loop dostep; do
   mode="${run%%:*}"
   substep="${run#*:}"
   [ "$substep" = "$run" ] && substep=""

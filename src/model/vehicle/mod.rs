@@ -44,6 +44,7 @@ pub use summary::RunningSummary;
 
 use crate::model::gun::FiringState;
 use crate::model::params::ParamError;
+use crate::model::rollover::Stability;
 use crate::model::steering::Steering;
 use crate::model::tyre::TyreLoads4;
 use crate::model::tyre_relaxation;
@@ -85,6 +86,9 @@ struct TyresAtState {
     /// same at any road-wheel angle, so the next step's first RK4 stage
     /// reuses it.
     loads: Option<TyreLoads4>,
+    /// The gravity levers at the state (the next step's tip-over check
+    /// compares its end with them); None until a step computes them.
+    stability: Option<Stability>,
 }
 
 impl TyresAtState {

@@ -453,7 +453,12 @@ impl Vehicle {
         // line of the outer contact points over this step, moving outwards.
         let d = &self.derived;
         let after = d.stability(&self.params, &x1);
-        if let Some(edge) = after.tipped_since(&d.stability(&self.params, x0)) {
+        // At the state the last step ended on: the same computation.
+        let before = match (self.tyres_now.valid, self.tyres_now.stability) {
+            (true, Some(s)) => s,
+            _ => d.stability(&self.params, x0),
+        };
+        if let Some(edge) = after.tipped_since(&before) {
             (self.steering, self.firing) = saved;
             let time_s = self.time_s + dt_s;
             self.tip_over_time_s = Some(time_s);
@@ -481,6 +486,7 @@ impl Vehicle {
             road_wheel_angle_bits: u.road_wheel_angle_rad.to_bits(),
             wheels,
             loads,
+            stability: Some(after),
         };
         // The tyres just evaluated at the new state carry its normal loads.
         self.summary.update(
