@@ -323,7 +323,7 @@ def main() -> int:
         "",
         "Work-precision of the integration options (`sim.integrator`, `sim.step_s`; "
         f"`benchmarks/work_precision.py`{' --quick' if a.quick else ''}, native model): errors as fractions of "
-        "the peak of a converged reference (the default scheme at 1/32 ms), instructions by callgrind "
+        "the peak of a converged reference (the coupled RK4 scheme at 1/32 ms), instructions by callgrind "
         "inside the stepping loop with one evaluation of the outputs per 1 ms; the diagram is "
         "[figures/work_precision.png](figures/work_precision.png):",
         "",

@@ -8,8 +8,8 @@ manoeuvres (an ISO 7401 step steer and an FMVSS 126 sine with dwell at
 80 km/h, 4 s; examples/work_precision.rs), each integration option (the
 coupled steps and the split scheme, at several steps) is run and compared
 with a converged reference: the coupled RK4 + ROS2 scheme at 1/32 ms, checked against
-itself at 1/16 ms (the check is printed; it bounds the reference's own error,
-from above where the order drops to one at a wheel's touchdown).
+the coupled three-stage RK2 at 1/32 ms (a different method at the same step:
+the check is printed and bounds the reference's own error).
 
 Errors are fractions of the reference's peak: the series error is the largest
 difference over the 1 ms communication points, the summary metrics are the
@@ -41,8 +41,9 @@ PAPER = [f"paper:{n}" for n in range(8)]
 MANOEUVRES = ["step-steer", "sine-dwell"]
 # (label, integrator, step s, steering substep s); the first is the default.
 OPTIONS = [
-    ("coupled RK4 + ROS2, 1 ms (default)", "coupled-rk4", 1e-3, None),
-    ("coupled RK4 + ROS2, 0.5 ms", "coupled-rk4", 5e-4, None),
+    ("coupled wide RK2 + ROS2, 1 ms (default)", "coupled-wide-rk2", 1e-3, None),
+    ("coupled wide RK2 + ROS2, 0.5 ms", "coupled-wide-rk2", 5e-4, None),
+    ("coupled RK4 + ROS2, 1 ms", "coupled-rk4", 1e-3, None),
     ("coupled RK3 + ROS2, 1 ms", "coupled-rk3", 1e-3, None),
     ("coupled ROS2 (Heun), 1 ms", "coupled-heun", 1e-3, None),
     ("coupled ROS2 (Heun), 0.5 ms", "coupled-heun", 5e-4, None),
@@ -51,7 +52,7 @@ OPTIONS = [
     ("split, 0.5 ms, steering 2 x 0.25 ms", "split", 5e-4, 2.5e-4),
 ]
 REFERENCE = ("coupled-rk4", COMM_S / 32, None)
-REFERENCE_CHECK = ("coupled-rk4", COMM_S / 16, None)
+REFERENCE_CHECK = ("coupled-wide-rk2", COMM_S / 32, None)
 WORK_CASES = ["paper:5", "step-steer"]
 
 
@@ -139,7 +140,7 @@ def main() -> int:
         print(f"| {label} | {' / '.join(fmt(x) if not np.isfinite(x) else f'{x / 1e6:.1f} M' for x in work[label])} | "
               f"{' / '.join(fmt(x) for x in w['paper'][:3])} | {' / '.join(fmt(x) for x in w['manoeuvres'][:3])} | "
               f"{' / '.join(fmt(x) for x in w['paper'][3:])} | {' / '.join(fmt(x) for x in w['manoeuvres'][3:])} |")
-    print(f"| reference check: coupled at 1/16 ms against 1/32 ms | | "
+    print(f"| reference check: coupled wide RK2 against RK4, both at 1/32 ms | | "
           f"{' / '.join(fmt(x) for x in check['paper'][:3])} | {' / '.join(fmt(x) for x in check['manoeuvres'][:3])} | "
           f"{' / '.join(fmt(x) for x in check['paper'][3:])} | {' / '.join(fmt(x) for x in check['manoeuvres'][3:])} |")
     if a.plot:
@@ -148,7 +149,8 @@ def main() -> int:
         import matplotlib.pyplot as plt
         fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), sharey=True)
         for j, (ax, name) in enumerate(zip(axes, SIGNALS)):
-            for scheme, marker in (("coupled-rk4", "o"), ("coupled-heun", "^"), ("split", "s")):
+            for scheme, marker in (("coupled-wide-rk2", "o"), ("coupled-rk4", "D"), ("coupled-heun", "^"),
+                                   ("split", "s")):
                 for group, colour in (("paper", "tab:red"), ("manoeuvres", "tab:blue")):
                     pts = [(work[lab][0], worst[lab][group][j], lab) for lab, integ, *_ in OPTIONS if integ == scheme]
                     xs, ys = [p[0] for p in pts], [p[1] for p in pts]

@@ -4,7 +4,7 @@
 //! communication point as CSV on stdout.
 //!
 //! ```text
-//! cargo run --release --example work_precision -- CASE [--integrator split|coupled-heun|coupled-rk3|coupled-rk4]
+//! cargo run --release --example work_precision -- CASE [--integrator split|coupled-heun|coupled-rk3|coupled-wide-rk2|coupled-rk4]
 //!     [--step-s 0.001] [--steering-substep-s 0.00025]
 //! ```
 //!
@@ -144,6 +144,7 @@ fn main() -> ExitCode {
                     "coupled-heun" => Integrator::CoupledHeun,
                     "coupled-rk3" => Integrator::CoupledRk3,
                     "coupled-rk4" => Integrator::CoupledRk4,
+                    "coupled-wide-rk2" => Integrator::CoupledWideRk2,
                     other => {
                         eprintln!("work_precision: unknown integrator {other}");
                         return ExitCode::FAILURE;

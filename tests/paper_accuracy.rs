@@ -1,11 +1,11 @@
 //! The fast evaluation (polynomial kernels, tabulated peak slips) against
 //! the reference evaluation (libm, Newton at every tyre call) on the
 //! paper's eight firing cases: issue 12 allows at most 1e-6 relative; the
-//! bound asserted here is 1e-9 (1.7e-10 measured with the coupled RK4 +
-//! ROS2 integrator, a slip ratio of the 40 km/h 75 mm broadside through a
-//! wheel's touchdown; 3.2e-11 under 1e-10 with the split scheme, whose
-//! single end-of-step road-wheel angle kept the two evaluations' tyre
-//! inputs closer; printed with `-- --nocapture`). Before the
+//! bound asserted here is 1e-10 (9.8e-13 measured with the coupled
+//! three-stage RK2 + ROS2 default, a slip ratio through a wheel's
+//! touchdown; 3.2e-11 with the split scheme, 1.7e-10 with the coupled RK4,
+//! whose touchdowns carry the two evaluations' last-bit differences
+//! further; printed with `-- --nocapture`). Before the
 //! exact large-angle ride with its stops, tyre damping and rim (issue 21) it
 //! was 8.7e-13 under a bound of 1e-11: a wheel that lifts and lands again
 //! carries the last-bit differences of the two evaluations through its
@@ -25,7 +25,7 @@ use armoured_vehicle::study::{
     paper_cases, run_case, FiringCase, DURATION_S, FIRE_TIME_S, SAMPLE_STEP_S,
 };
 
-const BOUND: f64 = 1e-9;
+const BOUND: f64 = 1e-10;
 
 fn signals(o: &Outputs) -> Vec<(&'static str, f64)> {
     let mut s = vec![
@@ -310,7 +310,7 @@ fn errors_of_peak(a: &[[f64; 3]], reference: &[[f64; 3]]) -> [f64; 3] {
 fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first() {
     // Both schemes converge to the same solution (a step of 1/16 ms for the
     // reference); halving the step divides the coupled scheme's (the
-    // default, RK4 + ROS2) error by about 4 (second order) and the
+    // default, three-stage RK2 + ROS2) error by about 4 (second order) and the
     // split scheme's by about 2 (the aligning moment and the road-wheel
     // angle held over the step are first-order errors). Measured: coupled
     // 2.2e-4 / 5.6e-5 of the yaw rate's peak at 1 / 0.5 ms, split 4.6e-3 /
@@ -322,10 +322,10 @@ fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first()
             p.steering.max_substep_s = substep_s;
         })
     };
-    let reference = run(Integrator::CoupledRk4, 1e-3 / 16.0, 2.5e-4);
+    let reference = run(Integrator::CoupledWideRk2, 1e-3 / 16.0, 2.5e-4);
     let split_reference = run(Integrator::Split, 1e-3 / 16.0, 2.5e-4 / 16.0);
-    let coupled =
-        [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::CoupledRk4, h, 2.5e-4), &reference));
+    let coupled = [1e-3, 5e-4]
+        .map(|h| errors_of_peak(&run(Integrator::CoupledWideRk2, h, 2.5e-4), &reference));
     let split =
         [1e-3, 5e-4].map(|h| errors_of_peak(&run(Integrator::Split, h, h / 4.0), &reference));
     for j in 0..3 {

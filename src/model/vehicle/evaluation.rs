@@ -71,10 +71,14 @@ pub enum Integrator {
     /// second stage fed from the vehicle's last stage: second order for the
     /// coupled system, RK3's stability interval [-2.51, 0].
     CoupledRk3,
-    /// [`Integrator::CoupledRk3`] with the classical RK4 for the vehicle
-    /// (stability interval [-2.79, 0]): the default, chosen from the
-    /// work-precision diagram (docs/performance.md).
+    /// [`Integrator::CoupledRk3`] with a three-stage second-order method for
+    /// the vehicle whose stability interval on the real axis is [-6.26, 0]
+    /// (step.rs, `WIDE_RK2`): the default, chosen from the work-precision
+    /// diagram (docs/performance.md).
     #[default]
+    CoupledWideRk2,
+    /// [`Integrator::CoupledRk3`] with the classical RK4 for the vehicle
+    /// (stability interval [-2.79, 0]).
     CoupledRk4,
 }
 

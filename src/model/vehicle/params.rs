@@ -39,7 +39,7 @@ param_struct! {
             evaluation: Evaluation = Evaluation::Fast,
             /// How the vehicle and the steering are advanced together over
             /// a step (not an FMU parameter).
-            integrator: Integrator = Integrator::CoupledRk4
+            integrator: Integrator = Integrator::CoupledWideRk2
         }
         /// Initial forward speed, m/s: the throttle is held at its cruise
         /// torque (and the optional governor's set speed). Default 40 km/h,

@@ -136,6 +136,7 @@ impl Vehicle {
             Integrator::Split => self.step_split::<M>(dt_s, inputs),
             Integrator::CoupledHeun => self.step_coupled::<M>(dt_s, inputs),
             Integrator::CoupledRk3 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &KUTTA3),
+            Integrator::CoupledWideRk2 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &WIDE_RK2),
             Integrator::CoupledRk4 => self.step_coupled_rk::<M, 4>(dt_s, inputs, &RK4),
         }
     }
@@ -528,6 +529,18 @@ const KUTTA3: ExplicitRk<3> = ExplicitRk {
     c: [0.0, 0.5, 1.0],
     a: [[0.0; 3], [0.5, 0.0, 0.0], [-1.0, 2.0, 0.0]],
     b: [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+};
+
+/// Three stages of second order (c = 0, 1/2, 1; the third stage at
+/// x0 + h/2 (k1 + k2), weights 1/4, 1/2, 1/4) whose stability polynomial
+/// 1 + z + z^2/2 + z^3/16 keeps |R| <= 1 on [-6.26, 0] of the real axis,
+/// the widest of the polynomials 1 + z + z^2/2 + a z^3 (by a scan of a):
+/// the third stage buys stability, not order, which the coupling to the
+/// steering limits to two anyway.
+const WIDE_RK2: ExplicitRk<3> = ExplicitRk {
+    c: [0.0, 0.5, 1.0],
+    a: [[0.0; 3], [0.5, 0.0, 0.0], [0.5, 0.5, 0.0]],
+    b: [0.25, 0.5, 0.25],
 };
 
 /// The classical fourth-order method: stability interval [-2.79, 0].
