@@ -122,6 +122,44 @@ fn the_rest_point_is_an_exact_fixed_point_of_the_scheme() {
 }
 
 #[test]
+fn the_coupled_step_skips_only_what_the_full_stages_would_return() {
+    // The coupled ROS2 step (coupled_begin / coupled_end) at the rest point
+    // skips the matrix; its result must be the bits of the stages computed
+    // in full: the matrix at the start, k1, the second stage with the
+    // aligning moment given, the projection and the outputs.
+    use super::solver::{ros2_finish, ros2_matrix, Ros2Matrix};
+    use crate::model::fastmath::Fast;
+    let p = SteeringParams::default();
+    let c = SteeringConstants::new(&p);
+    let d = Derived::new(&p);
+    let h = 1e-3;
+    for aligning_end in [0.0, 3.0, -250.0] {
+        let rest = Steering::new(&p);
+        let mut coupled = rest.clone();
+        let mut stage = CoupledStage::storage();
+        let angle = coupled.coupled_begin::<Fast>(&p, &c, h, 0.0, 0.0, &mut stage);
+        coupled.coupled_end::<Fast>(&p, &c, &mut stage, aligning_end);
+
+        let mut m = Ros2Matrix::storage();
+        let f0 = ros2_matrix::<Fast>(&mut m, &p, &d, &rest.x, h, 0.0, 0.0).expect("regular");
+        let k1 = m.solve(&f0);
+        assert_eq!(angle.to_bits(), (rest.x[DE] + h * k1[DE]).to_bits());
+        let mut x = ros2_finish::<Fast>(&p, &d, &m, &rest.x, &k1, 0.0, aligning_end).unwrap();
+        project(&p, &d, &mut x);
+        let mut full = rest.clone();
+        full.x = x;
+        full.aux = aux_with::<Fast>(&p, &d, &x);
+        let bits = |s: &Steering| s.state().map(f64::to_bits);
+        assert_eq!(
+            bits(&coupled),
+            bits(&full),
+            "aligning moment {aligning_end}"
+        );
+        assert_eq!(aligning_end == 0.0, bits(&coupled) == bits(&rest));
+    }
+}
+
+#[test]
 fn steady_state_follows_overall_ratio() {
     let p = SteeringParams::default();
     // small angle: the overall (centre) ratio
