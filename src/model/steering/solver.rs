@@ -436,29 +436,8 @@ pub(super) fn ros2_step<M: Math>(
     theta_sw: f64,
     t_align: f64,
 ) -> Option<[f64; N]> {
-    let h = lu.h;
-    let lu = &lu.factors;
-    let mut j = [[0.0; N]; N];
-    let k1 = lu.solve(f0);
-    let mut x1 = [0.0; N];
-    for i in 0..N {
-        x1[i] = x[i] + h * k1[i];
-    }
-    let (f1, _) = rhs_with::<M, false>(p, d, &x1, theta_sw, t_align, &mut j);
-    let mut b2 = [0.0; N];
-    for i in 0..N {
-        b2[i] = f1[i] - 2.0 * k1[i];
-    }
-    let k2 = lu.solve(&b2);
-    let mut xn = [0.0; N];
-    for i in 0..N {
-        xn[i] = x[i] + h * (1.5 * k1[i] + 0.5 * k2[i]);
-    }
-    if all_finite(&xn) {
-        Some(xn)
-    } else {
-        None
-    }
+    let k1 = lu.factors.solve(f0);
+    ros2_finish::<M>(p, d, lu, x, &k1, theta_sw, t_align)
 }
 
 /// The end of a ROS2 step whose first stage `k1` = W^-1 f(x) is known:

@@ -134,7 +134,7 @@ impl Vehicle {
     ) -> Result<(), StepError> {
         match self.params.sim.integrator {
             Integrator::Split => self.step_split::<M>(dt_s, inputs),
-            Integrator::CoupledHeun => self.step_coupled::<M>(dt_s, inputs),
+            Integrator::CoupledHeun => self.step_coupled_rk::<M, 2>(dt_s, inputs, &HEUN),
             Integrator::CoupledRk3 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &KUTTA3),
             Integrator::CoupledWideRk2 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &WIDE_RK2),
             Integrator::CoupledRk4 => self.step_coupled_rk::<M, 4>(dt_s, inputs, &RK4),
@@ -245,86 +245,13 @@ impl Vehicle {
         self.commit_step::<M>(x1, dt_s, &u, sc, inputs, saved)
     }
 
-    /// [`Integrator::CoupledHeun`]: one ROS2 step over all states, W =
-    /// diag(J_steering, 0). Stage 1 at the state (the tyres of the last
-    /// step's end, the same evaluation): the vehicle's k1 = f(x0), the
-    /// steering's k1 = (I - gamma h J)^-1 f(x0) with the aligning moment
-    /// there. Stage 2 at x0 + h k1 (the vehicle's tyres at the steering's
-    /// stage road-wheel angle, whose aligning moment the steering's second
-    /// stage takes). The vehicle ends at x0 + h/2 (k1 + k2) (Heun), the
-    /// steering at x0 + h (3/2 k1 + 1/2 k2). The inputs are held over the
-    /// step (they change at communication points, which are step edges),
-    /// the recoil is the step's mean force (the exact impulse; the error of
-    /// the mean is third order per step where the pulse is smooth and
-    /// second order only in the two steps holding its edges, so the
-    /// method's second order holds).
-    #[inline(always)]
-    fn step_coupled<M: Math>(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
-        let saved = (self.steering.clone(), self.firing.clone());
-        let u0 = self.step_inputs(dt_s, inputs);
-        let sc0 = M::sin_cos(u0.road_wheel_angle_rad);
-        let x0 = self.x;
-        let evaluated;
-        let w0 = match self.tyres_now.at(u0.road_wheel_angle_rad) {
-            Some(w) => w,
-            None => {
-                evaluated = kernels::tyres::run::<M>(self.derived.use_avx2, self, &x0, sc0, None);
-                &evaluated
-            }
-        };
-        let k1 = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x0, &u0, w0);
-        let aligning0_nm = self.front_aligning_nm(w0, u0.road_wheel_angle_rad);
-        let driver_input = self.driver_input(inputs);
-        let mut stage = CoupledStage::storage();
-        let steer_stage = kernels::coupled_steering_begin::run::<M>(
-            self.derived.use_avx2,
-            &mut self.steering,
-            &self.params.steering,
-            &self.derived.steering,
-            dt_s,
-            driver_input,
-            aligning0_nm,
-            &mut stage,
-        );
-        let u2 = StepInputs {
-            road_wheel_angle_rad: steer_stage + inputs.afs_road_wheel_angle_rad,
-            ..u0
-        };
-        let x2 = x0 + k1 * dt_s;
-        let w2 = kernels::tyres::run::<M>(
-            self.derived.use_avx2,
-            self,
-            &x2,
-            M::sin_cos(u2.road_wheel_angle_rad),
-            None,
-        );
-        let k2 = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x2, &u2, &w2);
-        let aligning2_nm = self.front_aligning_nm(&w2, u2.road_wheel_angle_rad);
-        kernels::coupled_steering_end::run::<M>(
-            self.derived.use_avx2,
-            &mut self.steering,
-            &self.params.steering,
-            &self.derived.steering,
-            &mut stage,
-            aligning2_nm,
-        );
-        let x1 = x0 + (k1 + k2) * (0.5 * dt_s);
-        let end_angle = self.road_wheel_angle_rad(inputs);
-        let sc1 = if end_angle.to_bits() == u0.road_wheel_angle_rad.to_bits() {
-            sc0
-        } else {
-            M::sin_cos(end_angle)
-        };
-        let u1 = StepInputs {
-            road_wheel_angle_rad: end_angle,
-            ..u0
-        };
-        self.commit_step::<M>(x1, dt_s, &u1, sc1, inputs, saved)
-    }
-
-    /// [`Integrator::CoupledRk3`] and [`Integrator::CoupledRk4`]: the
-    /// steering's ROS2 step of [`Integrator::CoupledHeun`], the vehicle by
-    /// the explicit Runge-Kutta method `rk` (its last stage at c = 1) with
+    /// The coupled integrators ([`Integrator::CoupledWideRk2`] and the
+    /// others): one ROS2 step of the steering, W = diag(J_steering, 0)
+    /// over all states, stage 1 at the state (the tyres of the last step's
+    /// end, the same evaluation) with the steering's
+    /// k1 = (I - gamma h J)^-1 f(x0) at the aligning moment there; the
+    /// vehicle by the explicit Runge-Kutta method `rk` (its last stage at
+    /// c = 1; with Heun's rule this is the W-method itself) with
     /// the road-wheel angle linear over the step from the state's to the
     /// steering's second-stage argument's (second-order accurate), the
     /// steering's second stage taking the aligning moment of the vehicle's
@@ -522,6 +449,13 @@ struct ExplicitRk<const S: usize> {
     a: [[f64; S]; S],
     b: [f64; S],
 }
+
+/// Heun's explicit trapezoidal rule: stability interval [-2, 0].
+const HEUN: ExplicitRk<2> = ExplicitRk {
+    c: [0.0, 1.0],
+    a: [[0.0; 2], [1.0, 0.0]],
+    b: [0.5, 0.5],
+};
 
 /// Kutta's third-order method (Hairer, Norsett, Wanner, Solving ODEs I,
 /// table II.1.1): stability interval [-2.51, 0] on the real axis.
