@@ -77,6 +77,89 @@ fn static_equilibrium_stays_exactly_put() {
 }
 
 #[test]
+fn the_rest_point_is_an_exact_fixed_point_of_the_scheme() {
+    // The skip at rest (is_fixed_point) must give the bits of the full
+    // advance: f(rest) is exactly zero, and the substeps themselves return
+    // the rest state for every step, substep and Jacobian mode, with the
+    // fast and the reference functions.
+    use crate::model::fastmath::Fast;
+    fn check<M: Math>(p: &SteeringParams) {
+        let rest = Steering::new(p);
+        let d = Derived::new(p);
+        assert!(
+            is_fixed_point::<M>(p, &d, &rest.x, 0.0, 0.0),
+            "f(rest) is not exactly zero"
+        );
+        for dt in [1e-3, 3.7e-4, 2e-3, 1e-9] {
+            let mut full = rest.clone();
+            full.integrate::<M>(p, &d, dt, 0.0, 0.0);
+            let mut skipped = rest.clone();
+            skipped.advance_with::<M>(p, dt, 0.0, 0.0);
+            let bits = |s: &Steering| s.state().map(f64::to_bits);
+            assert_eq!(bits(&full), bits(&rest), "dt {dt}");
+            assert_eq!(bits(&skipped), bits(&full), "dt {dt}");
+        }
+        // Off the rest point the skip does not apply.
+        let mut moved = rest.clone();
+        moved.integrate::<M>(p, &d, 1e-3, 0.0, 5.0);
+        assert!(!is_fixed_point::<M>(p, &d, &moved.x, 0.0, 0.0));
+        assert!(!is_fixed_point::<M>(p, &d, &rest.x, 0.0, 1e-6));
+        assert!(!is_fixed_point::<M>(p, &d, &rest.x, 1e-6, 0.0));
+    }
+    let held = SteeringParams::default();
+    let per_substep = SteeringParams {
+        jacobian: SteeringJacobian::PerSubstep,
+        ..SteeringParams::default()
+    };
+    let hands_off = SteeringParams {
+        hands_off: 1.0,
+        ..SteeringParams::default()
+    };
+    for p in [&held, &per_substep, &hands_off] {
+        check::<Fast>(p);
+        check::<Libm>(p);
+    }
+}
+
+#[test]
+fn the_coupled_step_skips_only_what_the_full_stages_would_return() {
+    // The coupled ROS2 step (coupled_begin / coupled_end) at the rest point
+    // skips the matrix; its result must be the bits of the stages computed
+    // in full: the matrix at the start, k1, the second stage with the
+    // aligning moment given, the projection and the outputs.
+    use super::solver::{ros2_finish, ros2_matrix, Ros2Matrix};
+    use crate::model::fastmath::Fast;
+    let p = SteeringParams::default();
+    let c = SteeringConstants::new(&p);
+    let d = Derived::new(&p);
+    let h = 1e-3;
+    for aligning_end in [0.0, 3.0, -250.0] {
+        let rest = Steering::new(&p);
+        let mut coupled = rest.clone();
+        let mut stage = CoupledStage::storage();
+        let angle = coupled.coupled_begin::<Fast>(&p, &c, h, 0.0, 0.0, &mut stage);
+        coupled.coupled_end::<Fast>(&p, &c, &mut stage, aligning_end);
+
+        let mut m = Ros2Matrix::storage();
+        let f0 = ros2_matrix::<Fast>(&mut m, &p, &d, &rest.x, h, 0.0, 0.0).expect("regular");
+        let k1 = m.solve(&f0);
+        assert_eq!(angle.to_bits(), (rest.x[DE] + h * k1[DE]).to_bits());
+        let mut x = ros2_finish::<Fast>(&p, &d, &m, &rest.x, &k1, 0.0, aligning_end).unwrap();
+        project(&p, &d, &mut x);
+        let mut full = rest.clone();
+        full.x = x;
+        full.aux = aux_with::<Fast>(&p, &d, &x);
+        let bits = |s: &Steering| s.state().map(f64::to_bits);
+        assert_eq!(
+            bits(&coupled),
+            bits(&full),
+            "aligning moment {aligning_end}"
+        );
+        assert_eq!(aligning_end == 0.0, bits(&coupled) == bits(&rest));
+    }
+}
+
+#[test]
 fn steady_state_follows_overall_ratio() {
     let p = SteeringParams::default();
     // small angle: the overall (centre) ratio

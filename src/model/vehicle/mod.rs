@@ -36,7 +36,7 @@ mod summary;
 
 pub use crate::model::handling::YawMoments;
 pub use error::{StepError, TipAxis};
-pub use evaluation::Evaluation;
+pub use evaluation::{Evaluation, Integrator};
 pub use inputs::Inputs;
 pub use outputs::Outputs;
 pub use params::{sim_param, ModelParam, SimParams, VehicleParams};
@@ -46,6 +46,7 @@ pub use summary::RunningSummary;
 use crate::model::ground::Ground;
 use crate::model::gun::FiringState;
 use crate::model::params::ParamError;
+use crate::model::rollover::Stability;
 use crate::model::steering::{Steering, STEERING_STATE_LEN};
 use crate::model::tyre::TyreLoads4;
 use crate::model::tyre_relaxation;
@@ -93,6 +94,9 @@ struct TyresAtState {
     /// same at any road-wheel angle, so the next step's first RK4 stage
     /// reuses it.
     loads: Option<TyreLoads4>,
+    /// The gravity levers at the state (the next step's tip-over check
+    /// compares its end with them); None until a step computes them.
+    stability: Option<Stability>,
 }
 
 impl TyresAtState {

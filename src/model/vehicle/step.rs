@@ -1,16 +1,19 @@
 //! The step: [`Vehicle::advance_to`] in fixed internal steps, and one step
-//! (the steering by its own scheme with the aligning moment of the step's
-//! start, the shot's impulse as the step's mean recoil force, RK4 on the
-//! other 27 states, the checks for divergence and tip-over that roll the
-//! step back, and the running summary at the new state).
+//! by the scheme of `sim.integrator` (the vehicle's 27 states by an
+//! explicit Runge-Kutta method and the steering's 11 by ROS2, coupled stage
+//! by stage, or the split scheme of the first releases), the shot's impulse
+//! as the step's mean recoil force, the checks for divergence and tip-over
+//! that roll the step back, and the running summary at the new state).
 
-use super::derivative::StepInputs;
+use super::derivative::{StepInputs, WheelForces};
 use super::evaluation as kernels;
 use super::inputs::INPUTS;
-use super::{idx, Inputs, State, StepError, TipAxis, TyresAtState, Vehicle};
+use super::{idx, Inputs, Integrator, State, StepError, TipAxis, TyresAtState, Vehicle};
 use crate::model::all_finite;
 use crate::model::fastmath::Math;
+use crate::model::gun::FiringState;
 use crate::model::rollover::TipEdge;
+use crate::model::steering::{CoupledStage, Steering};
 
 impl Vehicle {
     /// Advances to `t_end_s` with internal fixed steps of `params.sim.step_s`,
@@ -63,9 +66,9 @@ impl Vehicle {
         }
     }
 
-    /// One integration step of `dt_s`: steering (its own stiff-aware scheme)
-    /// with the aligning moment of the step start, then RK4 on the rest with
-    /// the road-wheel angle and the recoil force held over the step.
+    /// One integration step of `dt_s` by `sim.integrator` ([`Integrator`]:
+    /// by default the vehicle's RK4 and the steering's ROS2 coupled stage
+    /// by stage).
     pub(super) fn step(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
         kernels::step::evaluate(
             self.params.sim.evaluation,
@@ -76,13 +79,24 @@ impl Vehicle {
         )
     }
 
-    /// The first RK4 stage, at the state itself: the tyres' load-dependent
-    /// part comes from the end of the last step when it is known there.
+    /// The first RK4 stage, at the state itself: the tyres of the last
+    /// step's end when they were evaluated at this road-wheel angle (the
+    /// same computation, so the same bits), else their load-dependent part
+    /// when it is known there.
     pub(super) fn eval_derivative_at_state<M: Math>(
         &self,
         u: &StepInputs,
         steer_sin_cos: (f64, f64),
     ) -> State {
+        if let Some(wheels) = self.tyres_now.at(u.road_wheel_angle_rad) {
+            return kernels::rest_of_derivative::run::<M>(
+                self.derived.use_avx2,
+                self,
+                &self.x,
+                u,
+                wheels,
+            );
+        }
         match (&self.tyres_now.loads, self.tyres_now.valid) {
             (Some(loads), true) if !M::REFERENCE => {
                 let wheels = kernels::tyres::run::<M>(
@@ -110,59 +124,102 @@ impl Vehicle {
         }
     }
 
-    /// [`Vehicle::step`] with the functions of `M`.
+    /// [`Vehicle::step`] with the functions of `M`, by the scheme of
+    /// `sim.integrator`.
     #[inline(always)]
     pub(super) fn step_with<M: Math>(
         &mut self,
         dt_s: f64,
         inputs: &Inputs,
     ) -> Result<(), StepError> {
-        let saved_steering = self.steering.clone();
-        let saved_firing = self.firing.clone();
         // The ground of these inputs acts over this step; tyres evaluated
-        // on another are stale.
+        // on another are stale. A step that fails leaves the old ground.
         let saved_ground = self.ground;
         if !self.ground.is_of(inputs) {
             self.ground = inputs.ground();
             self.tyres_now.valid = false;
         }
+        let stepped = match self.params.sim.integrator {
+            Integrator::Split => self.step_split::<M>(dt_s, inputs),
+            Integrator::CoupledHeun => self.step_coupled_rk::<M, 2>(dt_s, inputs, &HEUN),
+            Integrator::CoupledRk3 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &KUTTA3),
+            Integrator::CoupledWideRk2 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &WIDE_RK2),
+            Integrator::CoupledRk4 => self.step_coupled_rk::<M, 4>(dt_s, inputs, &RK4),
+        };
+        if stepped.is_err() {
+            self.ground = saved_ground;
+        }
+        stepped
+    }
 
-        let start = StepInputs {
+    /// The front tyres' moments about the steering axes, N m: their
+    /// aligning moments and the moments of caster and kingpin inclination.
+    #[inline(always)]
+    fn front_aligning_nm(&self, w: &WheelForces, road_wheel_angle_rad: f64) -> f64 {
+        w.tyre.mz_nm[0]
+            + w.tyre.mz_nm[1]
+            + self.derived.kingpin.moment_nm(
+                road_wheel_angle_rad,
+                [w.tyre.fy_n[0], w.tyre.fy_n[1]],
+                [w.normal_load_n[0], w.normal_load_n[1]],
+            )
+    }
+
+    /// The driver's input the steering takes: the hand torque in hands-off
+    /// mode, else the steering-wheel angle.
+    #[inline(always)]
+    fn driver_input(&self, inputs: &Inputs) -> f64 {
+        if self.params.steering.is_hands_off() {
+            inputs.steering_wheel_torque_nm
+        } else {
+            inputs.steering_wheel_angle_rad
+        }
+    }
+
+    /// The inputs of a step from its start, the recoil as the step's mean
+    /// force: that delivers each shot's impulse exactly, wherever the
+    /// pulse's edges fall against the step.
+    #[inline(always)]
+    fn step_inputs(&mut self, dt_s: f64, inputs: &Inputs) -> StepInputs {
+        let impulse = self.firing.impulse_over_step_n_s(
+            &self.params.gun.ammunition,
+            inputs.fire_trigger,
+            self.time_s,
+            dt_s,
+        );
+        StepInputs {
             road_wheel_angle_rad: self.road_wheel_angle_rad(inputs),
-            recoil_force_n: 0.0,
+            recoil_force_n: impulse / dt_s,
             turret_bearing_rad: inputs.turret_bearing_rad,
             brake_torque_nm: inputs.brake_torque_nm,
-        };
+        }
+    }
+
+    /// [`Integrator::Split`]: the steering by its own ROS2 substeps with
+    /// the aligning moment of the step start, then RK4 on the rest with the
+    /// road-wheel angle and the recoil force held over the step.
+    #[inline(always)]
+    fn step_split<M: Math>(&mut self, dt_s: f64, inputs: &Inputs) -> Result<(), StepError> {
+        let saved = (self.steering.clone(), self.firing.clone());
+        let start_angle = self.road_wheel_angle_rad(inputs);
         // Only the front tyres enter the steering: their loads and forces,
         // those the last step left if the road-wheel angle is theirs.
         let evaluated;
-        let f0 = match self.tyres_now.at(start.road_wheel_angle_rad) {
+        let f0 = match self.tyres_now.at(start_angle) {
             Some(w) => w,
             None => {
                 evaluated = kernels::tyres::run::<M>(
                     self.derived.use_avx2,
                     self,
                     &self.x,
-                    M::sin_cos(start.road_wheel_angle_rad),
+                    M::sin_cos(start_angle),
                     None,
                 );
                 &evaluated
             }
         };
-        // The road wheels feel the tyres' aligning moments and the moments
-        // of caster and kingpin inclination about their steering axes.
-        let front_aligning_nm = f0.tyre.mz_nm[0]
-            + f0.tyre.mz_nm[1]
-            + self.derived.kingpin.moment_nm(
-                start.road_wheel_angle_rad,
-                [f0.tyre.fy_n[0], f0.tyre.fy_n[1]],
-                [f0.normal_load_n[0], f0.normal_load_n[1]],
-            );
-        let driver_input = if self.params.steering.is_hands_off() {
-            inputs.steering_wheel_torque_nm
-        } else {
-            inputs.steering_wheel_angle_rad
-        };
+        let front_aligning_nm = self.front_aligning_nm(f0, start_angle);
+        let driver_input = self.driver_input(inputs);
         kernels::advance_steering::run::<M>(
             self.derived.use_avx2,
             &mut self.steering,
@@ -172,20 +229,7 @@ impl Vehicle {
             driver_input,
             front_aligning_nm,
         );
-
-        // The step-mean force delivers each shot's impulse exactly, wherever
-        // the pulse's edges fall against the step.
-        let impulse = self.firing.impulse_over_step_n_s(
-            &self.params.gun.ammunition,
-            inputs.fire_trigger,
-            self.time_s,
-            dt_s,
-        );
-        let u = StepInputs {
-            road_wheel_angle_rad: self.road_wheel_angle_rad(inputs),
-            recoil_force_n: impulse / dt_s,
-            ..start
-        };
+        let u = self.step_inputs(dt_s, inputs);
 
         // The road-wheel angle is held over the step: one sine and cosine.
         let sc = M::sin_cos(u.road_wheel_angle_rad);
@@ -208,12 +252,138 @@ impl Vehicle {
         let k4 =
             kernels::derivative::run::<M>(self.derived.use_avx2, self, &(x0 + k3 * dt_s), &u, sc);
         let x1 = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0);
+        // The steering has not moved since u's angle was taken.
+        self.commit_step::<M>(x1, dt_s, &u, sc, inputs, saved)
+    }
 
+    /// The coupled integrators ([`Integrator::CoupledWideRk2`] and the
+    /// others): one ROS2 step of the steering, W = diag(J_steering, 0)
+    /// over all states, stage 1 at the state (the tyres of the last step's
+    /// end, the same evaluation) with the steering's
+    /// k1 = (I - gamma h J)^-1 f(x0) at the aligning moment there; the
+    /// vehicle by the explicit Runge-Kutta method `rk` (its last stage at
+    /// c = 1; with Heun's rule this is the W-method itself) with
+    /// the road-wheel angle linear over the step from the state's to the
+    /// steering's second-stage argument's (second-order accurate), the
+    /// steering's second stage taking the aligning moment of the vehicle's
+    /// last stage (an O(h^2) accurate argument where the W-method has
+    /// x0 + h f(x0): the local error stays third order, the method second
+    /// order for the coupled system), and the vehicle keeps the wide
+    /// stability interval of RK3 or RK4 on the real axis.
+    #[inline(always)]
+    fn step_coupled_rk<M: Math, const S: usize>(
+        &mut self,
+        dt_s: f64,
+        inputs: &Inputs,
+        rk: &ExplicitRk<S>,
+    ) -> Result<(), StepError> {
+        let saved = (self.steering.clone(), self.firing.clone());
+        let u0 = self.step_inputs(dt_s, inputs);
+        let angle0 = u0.road_wheel_angle_rad;
+        let sc0 = M::sin_cos(angle0);
+        let x0 = self.x;
+        let mut k = [State::zeros(); S];
+        let mut stage = CoupledStage::storage();
+        let angle_end = {
+            let evaluated;
+            let w0 = match self.tyres_now.at(angle0) {
+                Some(w) => w,
+                None => {
+                    evaluated =
+                        kernels::tyres::run::<M>(self.derived.use_avx2, self, &x0, sc0, None);
+                    &evaluated
+                }
+            };
+            k[0] = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x0, &u0, w0);
+            let aligning0_nm = self.front_aligning_nm(w0, angle0);
+            let driver_input = self.driver_input(inputs);
+            let steer_stage = kernels::coupled_steering_begin::run::<M>(
+                self.derived.use_avx2,
+                &mut self.steering,
+                &self.params.steering,
+                &self.derived.steering,
+                dt_s,
+                driver_input,
+                aligning0_nm,
+                &mut stage,
+            );
+            steer_stage + inputs.afs_road_wheel_angle_rad
+        };
+        let mut aligning_end_nm = 0.0;
+        let mut last_sc = (f64::NAN, f64::NAN);
+        let mut last_c = f64::NAN;
+        for i in 1..S {
+            let mut xi = x0;
+            for (j, kj) in k.iter().enumerate().take(i) {
+                if rk.a[i][j] != 0.0 {
+                    xi += *kj * (rk.a[i][j] * dt_s);
+                }
+            }
+            let angle = if rk.c[i] == 1.0 {
+                angle_end
+            } else {
+                angle0 + rk.c[i] * (angle_end - angle0)
+            };
+            if rk.c[i] != last_c {
+                last_sc = M::sin_cos(angle);
+                last_c = rk.c[i];
+            }
+            let ui = StepInputs {
+                road_wheel_angle_rad: angle,
+                ..u0
+            };
+            let wi = kernels::tyres::run::<M>(self.derived.use_avx2, self, &xi, last_sc, None);
+            k[i] =
+                kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &xi, &ui, &wi);
+            if i == S - 1 {
+                aligning_end_nm = self.front_aligning_nm(&wi, angle);
+            }
+        }
+        kernels::coupled_steering_end::run::<M>(
+            self.derived.use_avx2,
+            &mut self.steering,
+            &self.params.steering,
+            &self.derived.steering,
+            &mut stage,
+            aligning_end_nm,
+        );
+        let mut sum = k[0] * rk.b[0];
+        for (ki, bi) in k.iter().zip(&rk.b).skip(1) {
+            sum += *ki * *bi;
+        }
+        let x1 = x0 + sum * dt_s;
+        let end_angle = self.road_wheel_angle_rad(inputs);
+        let sc1 = if end_angle.to_bits() == angle0.to_bits() {
+            sc0
+        } else {
+            M::sin_cos(end_angle)
+        };
+        let u1 = StepInputs {
+            road_wheel_angle_rad: end_angle,
+            ..u0
+        };
+        self.commit_step::<M>(x1, dt_s, &u1, sc1, inputs, saved)
+    }
+
+    /// The end of a step to `x1` with the inputs `u` (the road-wheel angle
+    /// of the steering's new state, sine and cosine `sc`): the checks for
+    /// divergence and tip-over that roll the step back to the saved
+    /// steering and firing state, the tyres at the new state (the next
+    /// step's first stage) and the running summary.
+    #[inline(always)]
+    fn commit_step<M: Math>(
+        &mut self,
+        x1: State,
+        dt_s: f64,
+        u: &StepInputs,
+        sc: (f64, f64),
+        inputs: &Inputs,
+        saved: (Steering, FiringState),
+    ) -> Result<(), StepError> {
+        let x0 = &self.x;
         let steering_ok = all_finite(&self.steering.state());
         if !all_finite(x1.as_slice()) || !steering_ok {
-            self.steering = saved_steering;
-            self.firing = saved_firing;
-            self.ground = saved_ground;
+            (self.steering, self.firing) = saved;
             return Err(StepError::Diverged {
                 time_s: self.time_s,
             });
@@ -222,10 +392,13 @@ impl Vehicle {
         // line of the outer contact points over this step, moving outwards.
         let d = &self.derived;
         let after = d.stability(&self.params, &x1, &self.ground);
-        if let Some(edge) = after.tipped_since(&d.stability(&self.params, &x0, &self.ground)) {
-            self.steering = saved_steering;
-            self.firing = saved_firing;
-            self.ground = saved_ground;
+        // At the state the last step ended on: the same computation.
+        let before = match (self.tyres_now.valid, self.tyres_now.stability) {
+            (true, Some(s)) => s,
+            _ => d.stability(&self.params, x0, &self.ground),
+        };
+        if let Some(edge) = after.tipped_since(&before) {
+            (self.steering, self.firing) = saved;
             let time_s = self.time_s + dt_s;
             self.tip_over_time_s = Some(time_s);
             let axis = match edge {
@@ -245,15 +418,14 @@ impl Vehicle {
         self.last_recoil_force_n = u.recoil_force_n;
         self.last_inputs = *inputs;
         self.time_s += dt_s;
-        // The steering has not moved since u's angle was taken.
-        let angle = u.road_wheel_angle_rad;
         let (wheels, loads) =
             kernels::tyres_and_loads::run::<M>(self.derived.use_avx2, self, &self.x, sc);
         self.tyres_now = TyresAtState {
             valid: true,
-            road_wheel_angle_bits: angle.to_bits(),
+            road_wheel_angle_bits: u.road_wheel_angle_rad.to_bits(),
             wheels,
             loads,
+            stability: Some(after),
         };
         // The tyres just evaluated at the new state carry its normal loads.
         self.summary.update(
@@ -280,3 +452,50 @@ pub(super) fn check_inputs(inputs: &Inputs) -> Result<(), StepError> {
     }
     Ok(())
 }
+
+/// An explicit Runge-Kutta method of `S` stages: nodes, coefficients,
+/// weights.
+struct ExplicitRk<const S: usize> {
+    c: [f64; S],
+    a: [[f64; S]; S],
+    b: [f64; S],
+}
+
+/// Heun's explicit trapezoidal rule: stability interval [-2, 0].
+const HEUN: ExplicitRk<2> = ExplicitRk {
+    c: [0.0, 1.0],
+    a: [[0.0; 2], [1.0, 0.0]],
+    b: [0.5, 0.5],
+};
+
+/// Kutta's third-order method (Hairer, Norsett, Wanner, Solving ODEs I,
+/// table II.1.1): stability interval [-2.51, 0] on the real axis.
+const KUTTA3: ExplicitRk<3> = ExplicitRk {
+    c: [0.0, 0.5, 1.0],
+    a: [[0.0; 3], [0.5, 0.0, 0.0], [-1.0, 2.0, 0.0]],
+    b: [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+};
+
+/// Three stages of second order (c = 0, 1/2, 1; the third stage at
+/// x0 + h/2 (k1 + k2), weights 1/4, 1/2, 1/4) whose stability polynomial
+/// 1 + z + z^2/2 + z^3/16 keeps |R| <= 1 on [-6.26, 0] of the real axis,
+/// the widest of the polynomials 1 + z + z^2/2 + a z^3 (by a scan of a):
+/// the third stage buys stability, not order, which the coupling to the
+/// steering limits to two anyway.
+const WIDE_RK2: ExplicitRk<3> = ExplicitRk {
+    c: [0.0, 0.5, 1.0],
+    a: [[0.0; 3], [0.5, 0.0, 0.0], [0.5, 0.5, 0.0]],
+    b: [0.25, 0.5, 0.25],
+};
+
+/// The classical fourth-order method: stability interval [-2.79, 0].
+const RK4: ExplicitRk<4> = ExplicitRk {
+    c: [0.0, 0.5, 0.5, 1.0],
+    a: [
+        [0.0; 4],
+        [0.5, 0.0, 0.0, 0.0],
+        [0.0, 0.5, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+    ],
+    b: [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+};
