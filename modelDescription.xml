@@ -857,7 +857,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="steering.max_substep" valueReference="281" description="Largest internal integration step of the steering in the split integrator (sim.integrator = split; the default coupled integrator takes one ROS2 step per vehicle step, stage by stage with the vehicle, and uses this only in its fallback), s (choice: 2.5e-4, i.e. four ROS2 steps per 1 ms vehicle step, for the 1 % step-response convergence with the two wheels' K_SL in parallel; 5e-4 halves the steering's cost and moves the paper's cases by at most 1e-2 of each signal's peak, 1e-3 by at most 5e-2, most in the slip ratio of a wheel landing after lift-off)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steering.max_substep" valueReference="281" description="Largest internal integration step of the steering in the split integrator (an option of the native model only; the default coupled integrator takes one ROS2 step per vehicle step, stage by stage with the vehicle, and uses this only in its fallback), s (choice: 2.5e-4, i.e. four ROS2 steps per 1 ms vehicle step, for the 1 % step-response convergence with the two wheels' K_SL in parallel; 5e-4 halves the steering's cost and moves the paper's cases by at most 1e-2 of each signal's peak, 1e-3 by at most 5e-2, most in the slip ratio of a wheel landing after lift-off)." causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.000001" max="0.002" start="0.00025"/>
     </ScalarVariable>
     <!-- index 173 -->

@@ -35,6 +35,7 @@ from .track import LaneChangeTrack, cone_contacts, missed_gates, smoothest_line
 DEG = math.pi / 180.0
 G = mm.G_M_S2
 STEADY_WINDOW_S = 3.0
+STEADY_CURVATURE_TOLERANCE = 0.05  # ISO 4138 constant radius: the path's curvature within 5 %
 SIS_RATE_DEG_S = 13.5         # FMVSS 126 S7.6 slowly increasing steer
 FMVSS126_MAX_DEG = 270.0      # S7.9: the sine-with-dwell amplitude cap
 FISHHOOK_RATE_DEG_S = 720.0   # NHTSA fishhook steering rate
@@ -151,8 +152,16 @@ def iso4138_constant_radius(inst, settings: dict) -> Outcome:
         e = drv.cross_track_errors_m()
         tail = np.arange(e.size) * 1e-3 >= hold - STEADY_WINDOW_S
         p["max_abs_path_error_m"] = float(np.max(np.abs(e[tail]))) if tail.any() else math.nan
-        # the circle is held only if the driver stayed on it over the steady window
+        # the circle is held only if the driver stayed on it over the steady window, and the
+        # point is ISO 4138's steady state only if the vehicle turns on the circle's radius there
+        # (a slow hold can weave about the circle within the path limit: its mean yaw rate then
+        # says nothing of this radius)
         p["completed"] = p["completed"] and p["max_abs_path_error_m"] < 0.5
+        if p["completed"] and not _fire(settings) and \
+                abs(p["curvature_1_m"] * R - 1.0) > STEADY_CURVATURE_TOLERANCE:
+            p["completed"] = False
+            p["outcome"] = (f"not steady: curvature {p['curvature_1_m']:.4g} 1/m over the last "
+                            f"{STEADY_WINDOW_S:g} s against the circle's {1.0 / R:.4g}")
         p["target_g"] = g
         fire = _fire(settings)
         if fire and e.size:

@@ -72,7 +72,7 @@ def test_iso4138_understeer_gradient_at_low_lateral_acceleration_is_the_bicycle_
     from study.manoeuvres.runs import iso4138_constant_radius, vehicle
     # ISO 4138's preferred 100 m radius (small steer angles, as the bicycle model assumes), at
     # 0.01-0.06 g: the local gradient at 0 g from a cubic fit, since the tyres' curvature and the
-    # load transfer bend the steer excess cubically (a quadratic over 0.04-0.16 g reads 8 % low)
+    # load transfer bend the steer excess cubically (a quadratic over 0.04-0.16 g reads 11 % low)
     out = iso4138_constant_radius(inst, {"radius_m": 100.0, "lateral_accelerations_g": [0.01, 0.02, 0.03, 0.04, 0.05, 0.06],
                                          "hold_s": 25.0, "linear_range_g": 0.06, "fit_degree": 3})
     assert all(p["completed"] for p in out.table), out.table

@@ -147,7 +147,7 @@ param_struct! {
         wheel_stop_band_rad: Radian = 5e-3, Positive,
             "Axle-stop C1 smoothing width, rad (choice: 5e-3).";
         max_substep_s: Second = 2.5e-4, Between(1e-6, 2e-3),
-            "Largest internal integration step of the steering in the split integrator (sim.integrator = split; the default coupled integrator takes one ROS2 step per vehicle step, stage by stage with the vehicle, and uses this only in its fallback), s (choice: 2.5e-4, i.e. four ROS2 steps per 1 ms vehicle step, for the 1 % step-response convergence with the two wheels' K_SL in parallel; 5e-4 halves the steering's cost and moves the paper's cases by at most 1e-2 of each signal's peak, 1e-3 by at most 5e-2, most in the slip ratio of a wheel landing after lift-off).";
+            "Largest internal integration step of the steering in the split integrator (an option of the native model only; the default coupled integrator takes one ROS2 step per vehicle step, stage by stage with the vehicle, and uses this only in its fallback), s (choice: 2.5e-4, i.e. four ROS2 steps per 1 ms vehicle step, for the 1 % step-response convergence with the two wheels' K_SL in parallel; 5e-4 halves the steering's cost and moves the paper's cases by at most 1e-2 of each signal's peak, 1e-3 by at most 5e-2, most in the slip ratio of a wheel landing after lift-off).";
     }
 }
 
