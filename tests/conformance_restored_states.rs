@@ -16,7 +16,7 @@ mod fmi_common;
 use fmi_common::*;
 
 use armoured_vehicle::fmi3::api as f3;
-use armoured_vehicle::model::vehicle::idx;
+use armoured_vehicle::model::vehicle::{idx, SERIAL_STATE_LEN};
 use armoured_vehicle::study::paper_cases;
 use std::ptr::null_mut;
 
@@ -43,14 +43,15 @@ struct Serialized {
 impl Serialized {
     fn new(bytes: Vec<u8>) -> Serialized {
         let n = bytes.len();
-        // The vector's length k sits 8k + 4 bytes before the checksum.
-        let len = (1..(n - 8 - 4) / 8)
-            .filter(|&k| {
-                let p = n - 8 - 8 * k - 4;
-                u32::from_le_bytes(bytes[p..p + 4].try_into().unwrap()) as usize == k
-            })
-            .max()
-            .expect("no model vector in the serialized state");
+        // The vector's length k sits 8k + 4 bytes before the checksum (k
+        // the model's: a search for any k that fits can hit a coincidence).
+        let len = SERIAL_STATE_LEN;
+        let p = n - 8 - 8 * len - 4;
+        assert_eq!(
+            u32::from_le_bytes(bytes[p..p + 4].try_into().unwrap()) as usize,
+            len,
+            "no model vector in the serialized state"
+        );
         Serialized {
             at: n - 8 - 8 * len,
             bytes,

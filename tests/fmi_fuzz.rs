@@ -37,6 +37,7 @@ use std::time::{Duration, Instant};
 use armoured_vehicle::fmi::api::MAX_INTERNAL_STEPS_PER_DO_STEP;
 use armoured_vehicle::fmi::serialization::fnv1a64;
 use armoured_vehicle::fmi::state_machine::{legal_states, Func};
+use armoured_vehicle::model::vehicle::SERIAL_GROUND_LEN;
 
 // ------------------------------------------------------------------ PRNG
 
@@ -1065,7 +1066,10 @@ fn state_with_model_time(model_time: f64) -> Vec<u8> {
     let at = 20 + 4 + GUID.len() + 1 + 8 + 1 + 8 + 8 + 4 + 13 * stored + 1 + 1;
     assert_eq!(f64::from_le_bytes(b[at..at + 8].try_into().unwrap()), 0.0);
     b[at..at + 8].copy_from_slice(&model_time.to_le_bytes());
-    b[at + 12..at + 20].copy_from_slice(&model_time.to_le_bytes());
+    // After the model time: the ground's length and values, the state's
+    // length, then the state, its time first.
+    let state_at = at + 8 + 4 + 8 * SERIAL_GROUND_LEN + 4;
+    b[state_at..state_at + 8].copy_from_slice(&model_time.to_le_bytes());
     restamp(&mut b);
     b
 }

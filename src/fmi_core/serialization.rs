@@ -20,6 +20,10 @@
 //!               scheduled shot is then cancelled
 //!      .     1  vehicle present (u8 0/1); if 1:
 //!      .     8    model time (f64)
+//!      .     4    ground length g (u32, must equal SERIAL_GROUND_LEN)
+//!      .   8*g    the vehicle's write_ground vector (f64): the ground the
+//!                 state stands on (bank, grade, road heights, their rates,
+//!                 friction scales, as vehicle::GROUND_INPUTS lists them)
 //!      .     4    state length k (u32, must equal SERIAL_STATE_LEN)
 //!      .   8*k    the vehicle's write_state vector (f64)
 //!  end-8     8  FNV-1a 64 checksum of all preceding bytes (u64)
@@ -38,11 +42,13 @@ use crate::fmi_core::instance::InstanceData;
 use crate::fmi_core::state::ModelState;
 use crate::fmi_core::variables::{self, VarType, VARIABLES};
 use crate::model::vehicle::VehicleConfig;
-use crate::model::vehicle::SERIAL_STATE_LEN;
+use crate::model::vehicle::{SERIAL_GROUND_LEN, SERIAL_STATE_LEN};
 use crate::model::Vehicle;
 
 pub const MAGIC: &[u8; 8] = b"AVFMUST\0";
-pub const FORMAT_VERSION: u32 = 3;
+/// 4: the model state carries the ground it stands on (the road inputs of
+/// its last step); version 3 did not, and is refused.
+pub const FORMAT_VERSION: u32 = 4;
 /// Magic, version, total length.
 const HEADER_LEN: usize = 8 + 4 + 8;
 const CHECKSUM_LEN: usize = 8;
@@ -79,7 +85,7 @@ pub fn serialized_len(d: &InstanceData) -> usize {
     let times = 1 + 8 + 1 + 8 + 8;
     let values = 4 + 13 * stored_count() + 1;
     let vehicle = 1 + if d.vehicle.is_some() {
-        8 + 4 + 8 * SERIAL_STATE_LEN
+        8 + 4 + 8 * SERIAL_STATE_LEN + 4 + 8 * SERIAL_GROUND_LEN
     } else {
         0
     };
@@ -111,6 +117,12 @@ pub fn serialize(d: &InstanceData) -> Vec<u8> {
         Some(veh) => {
             b.push(1);
             b.extend_from_slice(&veh.time_s().to_le_bytes());
+            let mut g = [0.0; SERIAL_GROUND_LEN];
+            veh.write_ground(&mut g);
+            b.extend_from_slice(&(SERIAL_GROUND_LEN as u32).to_le_bytes());
+            for x in g {
+                b.extend_from_slice(&x.to_le_bytes());
+            }
             let mut s = [0.0; SERIAL_STATE_LEN];
             veh.write_state(&mut s);
             b.extend_from_slice(&(SERIAL_STATE_LEN as u32).to_le_bytes());
@@ -230,6 +242,12 @@ fn deserialize_reason(
     }
     let mut r = Reader { buf, pos: 8 };
     let version = r.u32("version").map_err(e)?;
+    if version < FORMAT_VERSION {
+        return Err(e(format!(
+            "format version {version} is an older release's (this FMU reads version {FORMAT_VERSION} only: \
+             since version 4 a state carries the ground it stands on); take the state again with this FMU"
+        )));
+    }
     if version != FORMAT_VERSION {
         return Err(e(format!(
             "unsupported format version {version} (this FMU reads version {FORMAT_VERSION})"
@@ -341,6 +359,16 @@ fn read_body(r: &mut Reader, fmi3: bool, like: Option<&Vehicle>) -> Result<Insta
             ));
         }
         let model_time = r.finite("model time")?;
+        let k = r.u32("ground length")? as usize;
+        if k != SERIAL_GROUND_LEN {
+            return Err(format!(
+                "ground of {k} values, this FMU's model has {SERIAL_GROUND_LEN}"
+            ));
+        }
+        let mut ground = [0.0; SERIAL_GROUND_LEN];
+        for x in ground.iter_mut() {
+            *x = r.f64("ground")?;
+        }
         let k = r.u32("state length")? as usize;
         if k != SERIAL_STATE_LEN {
             return Err(format!(
@@ -359,7 +387,7 @@ fn read_body(r: &mut Reader, fmi3: bool, like: Option<&Vehicle>) -> Result<Insta
             None => VehicleConfig::new(params).map_err(|e| FmiError::from(e).to_string())?,
         };
         let vehicle = config
-            .restored(d.inputs(), &s)
+            .restored(d.inputs(), &s, &ground)
             .map_err(|e| format!("model state: {e}"))?;
         // The FMI time bookkeeping relies on the vehicle's own clock.
         if vehicle.time_s().to_bits() != model_time.to_bits() {

@@ -13,6 +13,10 @@ pub enum StepError {
     Diverged { time_s: f64 },
     /// A serialized state is not acceptable.
     BadState(&'static str),
+    /// A serialized state's ground (the road inputs of its last step) has
+    /// a value the step's input check would have refused: names the input
+    /// it came from.
+    BadStateGround { input: &'static str, value: f64 },
     /// The whole vehicle's centre of gravity crossed the line of its
     /// outer contact points, moving outwards, over a step: the weight's
     /// moment about that line now turns it further, the vehicle turns over,
@@ -94,6 +98,10 @@ impl std::fmt::Display for StepError {
                 write!(f, "the model state became non-finite at t = {time_s} s")
             }
             StepError::BadState(why) => write!(f, "invalid model state: {why}"),
+            StepError::BadStateGround { input, value } => write!(
+                f,
+                "invalid model state: the ground it stands on has {input} = {value}, outside the input's range"
+            ),
             StepError::RolledOver { .. } => f.write_str(&self.describe(0.0)),
         }
     }

@@ -40,7 +40,7 @@ pub use evaluation::Evaluation;
 pub use inputs::Inputs;
 pub use outputs::Outputs;
 pub use params::{sim_param, ModelParam, SimParams, VehicleParams};
-pub use state::{idx, State, NO_TIP_OVER_S, SERIAL_STATE_LEN};
+pub use state::{idx, State, GROUND_INPUTS, NO_TIP_OVER_S, SERIAL_GROUND_LEN, SERIAL_STATE_LEN};
 pub use summary::RunningSummary;
 
 use crate::model::ground::Ground;
@@ -130,19 +130,23 @@ impl VehicleConfig {
     }
 
     /// A vehicle of these parameters in a state written by
-    /// [`Vehicle::write_state`], `inputs` giving the inputs the state does
-    /// not carry: what [`Vehicle::new`] then [`Vehicle::read_state`] give,
-    /// without the initial conditions the state overwrites (the steering's
-    /// equilibrium among them). Rejected as `read_state` rejects.
+    /// [`Vehicle::write_state`] on the ground written by
+    /// [`Vehicle::write_ground`], `inputs` giving the inputs the state does
+    /// not carry: what [`Vehicle::new`] then [`Vehicle::read_state`] and
+    /// [`Vehicle::read_ground`] give, without the initial conditions the
+    /// state overwrites (the steering's equilibrium among them). Rejected
+    /// as those reject.
     pub fn restored(
         &self,
         inputs: &Inputs,
         state: &[f64; SERIAL_STATE_LEN],
+        ground: &[f64; SERIAL_GROUND_LEN],
     ) -> Result<Vehicle, StepError> {
         let (params, derived) = (Arc::clone(&self.params), Arc::clone(&self.derived));
         // Any steering state: read_state sets all of it.
         let steering = Steering::from_state(&[0.0; STEERING_STATE_LEN]);
         let mut v = Vehicle::fresh(params, derived, steering, inputs);
+        v.read_ground(ground)?;
         v.read_state(state)?;
         Ok(v)
     }

@@ -2,7 +2,9 @@
 //! ([`SERIAL_STATE_LEN`] values: [`Vehicle::write_state`],
 //! [`Vehicle::read_state`], which rejects a state it cannot take).
 
+use super::inputs::{input, InputAccess, InputSpec, Inputs};
 use super::{RunningSummary, StepError, Vehicle};
+use crate::model::ground::Ground;
 use crate::model::steering::STEERING_STATE_LEN;
 use nalgebra::SVector;
 
@@ -49,9 +51,65 @@ pub type State = SVector<f64, { idx::LEN }>;
 /// Number of f64 values in [`Vehicle::write_state`]: time, the integrated
 /// state, the steering state, the firing memory and last recoil force (3),
 /// the inputs of the last step that outputs depend on (6), the running
-/// summary and the tip-over time (1).
+/// summary and the tip-over time (1). The ground the state stands on is
+/// written apart ([`Vehicle::write_ground`], [`SERIAL_GROUND_LEN`]).
 pub const SERIAL_STATE_LEN: usize =
     1 + idx::LEN + STEERING_STATE_LEN + 3 + 6 + RunningSummary::LEN + 1;
+
+/// Number of f64 values in [`Vehicle::write_ground`].
+pub const SERIAL_GROUND_LEN: usize = GROUND_INPUTS.len();
+
+/// The ground a state stands on (the road inputs of its last step, a level,
+/// flat, uniform road before the first), as [`Vehicle::write_ground`]
+/// writes it: the inputs it was built from, in this order, each checked on
+/// reading against the input's own range.
+pub const GROUND_INPUTS: [&InputSpec; 14] = [
+    input::road_bank_rad,
+    input::road_grade_rad,
+    input::road_height_fl_m,
+    input::road_height_fr_m,
+    input::road_height_rl_m,
+    input::road_height_rr_m,
+    input::road_height_rate_fl_m_s,
+    input::road_height_rate_fr_m_s,
+    input::road_height_rate_rl_m_s,
+    input::road_height_rate_rr_m_s,
+    input::road_friction_scale_fl,
+    input::road_friction_scale_fr,
+    input::road_friction_scale_rl,
+    input::road_friction_scale_rr,
+];
+
+/// The values of [`GROUND_INPUTS`] that built `ground`.
+fn ground_values(ground: &Ground) -> [f64; SERIAL_GROUND_LEN] {
+    let inputs = Inputs {
+        road_bank_rad: ground.bank_rad,
+        road_grade_rad: ground.grade_rad,
+        road_height_m: ground.road_height_m,
+        road_height_rate_m_s: ground.road_height_rate_m_s,
+        road_friction_scale: ground.friction_scale,
+        ..Inputs::default()
+    };
+    GROUND_INPUTS.map(|spec| spec.value(&inputs))
+}
+
+/// The ground of [`GROUND_INPUTS`] values, each checked as the step checks
+/// the input (its range, which excludes NaN and infinities).
+fn ground_of(values: &[f64; SERIAL_GROUND_LEN]) -> Result<Ground, StepError> {
+    let mut inputs = Inputs::default();
+    for (spec, &value) in GROUND_INPUTS.iter().zip(values) {
+        if !spec.range.contains(value) {
+            return Err(StepError::BadStateGround {
+                input: spec.path,
+                value,
+            });
+        }
+        if let InputAccess::Real { set, .. } = spec.access {
+            set(&mut inputs, value);
+        }
+    }
+    Ok(inputs.ground())
+}
 
 /// [`Outputs::tip_over_time_s`](crate::model::Outputs::tip_over_time_s) while the vehicle has not tipped over, s.
 pub const NO_TIP_OVER_S: f64 = -1.0;
@@ -63,8 +121,9 @@ impl Vehicle {
         self.tip_over_time_s.is_some()
     }
 
-    /// Writes the complete dynamic state (not the parameters) as
-    /// [`SERIAL_STATE_LEN`] f64 values.
+    /// Writes the dynamic state (not the parameters) as [`SERIAL_STATE_LEN`]
+    /// f64 values: all of it but the ground it stands on
+    /// ([`Vehicle::write_ground`]).
     pub fn write_state(&self, out: &mut [f64; SERIAL_STATE_LEN]) {
         let mut k = 0;
         let mut put = |v: f64| {
@@ -87,7 +146,8 @@ impl Vehicle {
 
     /// Restores a state written by [`Vehicle::write_state`] into a vehicle
     /// with the same parameters. Rejects NaN and infinite values (only the
-    /// "no shot yet" marker may be -inf); on error nothing is changed.
+    /// "no shot yet" marker may be -inf); on error nothing is changed. The
+    /// ground stays this vehicle's: [`Vehicle::read_ground`] restores it.
     pub fn read_state(&mut self, state: &[f64; SERIAL_STATE_LEN]) -> Result<(), StepError> {
         let shot_slot = 1 + idx::LEN + STEERING_STATE_LEN;
         for (k, v) in state.iter().enumerate() {
@@ -136,6 +196,23 @@ impl Vehicle {
         self.tyres_now.valid = false;
         let tip_over = next();
         self.tip_over_time_s = (tip_over != NO_TIP_OVER_S).then_some(tip_over);
+        Ok(())
+    }
+
+    /// Writes the ground the state stands on (the road inputs of its last
+    /// step; a level, flat, uniform road before the first) as the values of
+    /// [`GROUND_INPUTS`]: with [`Vehicle::write_state`], the complete
+    /// dynamic state.
+    pub fn write_ground(&self, out: &mut [f64; SERIAL_GROUND_LEN]) {
+        *out = ground_values(&self.ground);
+    }
+
+    /// Restores a ground written by [`Vehicle::write_ground`]. Rejects a
+    /// value the step's input check would refuse (out of its input's range,
+    /// NaN, infinite), naming the input; on error nothing is changed.
+    pub fn read_ground(&mut self, values: &[f64; SERIAL_GROUND_LEN]) -> Result<(), StepError> {
+        self.ground = ground_of(values)?;
+        self.tyres_now.valid = false;
         Ok(())
     }
 }
