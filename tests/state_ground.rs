@@ -279,3 +279,41 @@ fn a_version_3_state_is_refused_as_an_older_releases() {
         g.records()
     );
 }
+
+#[test]
+fn an_fmi2_state_on_the_road_restores_in_an_fmi3_instance_with_its_ground() {
+    use fmi_common::fmi3::*;
+    let f = on_the_road();
+    let s = get_state(&f);
+    let b = serialize(&f, s);
+    free_state(&f, s);
+    let g = Fmu3::new(false, false);
+    g.init_at(0.0, None);
+    let mut gs = null_mut();
+    let r = unsafe { fmi3DeserializeFMUState(g.c, b.as_ptr(), b.len(), &mut gs) };
+    assert_eq!(r, fmi3OK, "{:?}", g.records());
+    assert_eq!(unsafe { fmi3SetFMUState(g.c, gs) }, fmi3OK);
+    // FMI 3.0 publishes the normal loads as an array FL FR RL RR, at the
+    // value reference of the front-left one.
+    for (first, n) in [
+        ("normal_load_fl", 4),
+        ("wheel_lift_fl", 1),
+        ("wheel_lift_rr", 1),
+        ("stability_margin", 1),
+        ("gun_elevation", 1),
+        ("lateral_acceleration", 1),
+    ] {
+        let (st, v) = g.get_f64(vr(first), n);
+        assert_eq!(st, fmi3OK, "{first}: {:?}", g.records());
+        let wheels = ["fl", "fr", "rl", "rr"];
+        for (k, x) in v.iter().enumerate() {
+            let name = if n == 1 {
+                first.to_string()
+            } else {
+                first.replace("fl", wheels[k])
+            };
+            assert_eq!(x.to_bits(), f.real(vr(&name)).to_bits(), "{name}");
+        }
+    }
+    assert_eq!(unsafe { fmi3FreeFMUState(g.c, &mut gs) }, fmi3OK);
+}

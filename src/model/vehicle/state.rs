@@ -216,3 +216,48 @@ impl Vehicle {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::VehicleParams;
+
+    fn on_a_bank() -> Vehicle {
+        let road = Inputs {
+            road_bank_rad: 0.2,
+            road_height_m: [0.01, 0.0, -0.02, 0.0],
+            road_friction_scale: [1.0, 0.5, 1.0, 0.5],
+            ..Inputs::default()
+        };
+        let mut v = Vehicle::new(VehicleParams::default(), &road).unwrap();
+        v.advance_to(0.05, &road).unwrap();
+        v
+    }
+
+    #[test]
+    fn the_ground_round_trips_to_the_bit_and_a_bad_value_changes_nothing() {
+        let v = on_a_bank();
+        let mut g = [0.0; SERIAL_GROUND_LEN];
+        v.write_ground(&mut g);
+        assert_eq!(g[0], 0.2);
+        let mut w = Vehicle::new(VehicleParams::default(), &Inputs::default()).unwrap();
+        let level = w.ground;
+        let mut bad = g;
+        bad[12] = 1.6; // road_friction_scale[RL] takes 0.05 to 1.5
+        assert_eq!(
+            w.read_ground(&bad),
+            Err(StepError::BadStateGround {
+                input: "road_friction_scale[RL]",
+                value: 1.6
+            })
+        );
+        assert_eq!(w.ground, level);
+        w.read_ground(&g).unwrap();
+        // Gravity in the road's axes rebuilt from the angles: the same bits.
+        assert_eq!(
+            w.ground.gravity_m_s2.map(f64::to_bits),
+            v.ground.gravity_m_s2.map(f64::to_bits)
+        );
+        assert_eq!(w.ground, v.ground);
+    }
+}
