@@ -10,38 +10,6 @@ use armoured_vehicle::fmi::serialization::{fnv1a64, FORMAT_VERSION};
 
 const STEPS_AFTER: usize = 200;
 
-fn get_state(f: &Fmu) -> fmi2FMUstate {
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2OK);
-    assert!(!s.is_null());
-    s
-}
-
-fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
-    let mut n = 0usize;
-    unsafe {
-        assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut n), fmi2OK);
-        let mut buf = vec![0u8; n];
-        assert_eq!(
-            fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n),
-            fmi2OK
-        );
-        buf
-    }
-}
-
-fn deserialize(f: &Fmu, buf: &[u8]) -> (fmi2Status, fmi2FMUstate) {
-    let mut s: fmi2FMUstate = null_mut();
-    let r =
-        unsafe { fmi2DeSerializeFMUstate(f.c, buf.as_ptr() as *const fmi2Byte, buf.len(), &mut s) };
-    (r, s)
-}
-
-fn free_state(f: &Fmu, mut s: fmi2FMUstate) {
-    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, fmi2OK);
-    assert!(s.is_null());
-}
-
 #[test]
 fn get_and_set_state_reproduce_the_trajectory_bit_for_bit() {
     let f = after_a_shot();

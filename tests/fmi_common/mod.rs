@@ -7,6 +7,7 @@ pub mod fmi3;
 
 use std::ffi::{CStr, CString};
 use std::os::raw::{c_char, c_int, c_void};
+use std::ptr::null_mut;
 use std::sync::Mutex;
 
 pub use armoured_vehicle::fmi::api::*;
@@ -346,4 +347,42 @@ pub fn assert_same(a: &[Vec<u64>], b: &[Vec<u64>]) {
             f64::from_bits(b[k][i])
         );
     }
+}
+
+// ------------------------------------------------ FMI 2.0 FMU states
+
+/// fmi2GetFMUstate into a new state.
+pub fn get_state(f: &Fmu) -> fmi2FMUstate {
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut s) }, fmi2OK);
+    assert!(!s.is_null());
+    s
+}
+
+/// fmi2SerializedFMUstateSize, then fmi2SerializeFMUstate into that size.
+pub fn serialize(f: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
+    let mut n = 0usize;
+    unsafe {
+        assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut n), fmi2OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!(
+            fmi2SerializeFMUstate(f.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n),
+            fmi2OK
+        );
+        buf
+    }
+}
+
+/// fmi2DeSerializeFMUstate into a new state.
+pub fn deserialize(f: &Fmu, buf: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+    let mut s: fmi2FMUstate = null_mut();
+    let r =
+        unsafe { fmi2DeSerializeFMUstate(f.c, buf.as_ptr() as *const fmi2Byte, buf.len(), &mut s) };
+    (r, s)
+}
+
+/// fmi2FreeFMUstate, which must set the pointer to NULL.
+pub fn free_state(f: &Fmu, mut s: fmi2FMUstate) {
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut s) }, fmi2OK);
+    assert!(s.is_null());
 }

@@ -235,6 +235,18 @@ mod tests {
     }
 
     #[test]
+    fn the_serialized_ground_is_every_road_input() {
+        // The fixed order of the format: a new road input must enter it
+        // (and change FORMAT_VERSION), not be left behind.
+        let road: Vec<&str> = crate::model::vehicle::inputs::INPUTS
+            .iter()
+            .filter(|s| s.path.starts_with("road_"))
+            .map(|s| s.path)
+            .collect();
+        assert_eq!(road, GROUND_INPUTS.map(|s| s.path).to_vec());
+    }
+
+    #[test]
     fn the_ground_round_trips_to_the_bit_and_a_bad_value_changes_nothing() {
         let v = on_a_bank();
         let mut g = [0.0; SERIAL_GROUND_LEN];
