@@ -51,6 +51,18 @@ impl TipAxis {
     }
 }
 
+/// A model time for a message: the clock adds up internal steps, so 2.97 s
+/// arrives as 2.9699999999999998; rounded to a nanosecond (far below any
+/// step) it prints as the time the user asked for.
+fn shown_time_s(t_s: f64) -> f64 {
+    let rounded = (t_s * 1e9).round() / 1e9;
+    if rounded.is_finite() {
+        rounded
+    } else {
+        t_s
+    }
+}
+
 impl StepError {
     /// The reason told with times on another clock: `time_offset_s` is
     /// added to every model time (the FMI layer's start time).
@@ -68,7 +80,7 @@ impl StepError {
                     "the centre of gravity has crossed the line of the outer contact points in {} ({:.3} m past it, moving out) at t = {} s: the vehicle turns over, so the simulation ends there (roll {:.3} rad = {:.1} deg, pitch {:.3} rad = {:.1} deg)",
                     axis.name(),
                     -lever_m,
-                    time_s + time_offset_s,
+                    shown_time_s(time_s + time_offset_s),
                     roll_rad,
                     deg(*roll_rad),
                     pitch_rad,
@@ -77,7 +89,7 @@ impl StepError {
             }
             StepError::Diverged { time_s } => format!(
                 "the model state became non-finite at t = {} s",
-                time_s + time_offset_s
+                shown_time_s(time_s + time_offset_s)
             ),
             other => other.to_string(),
         }
@@ -108,3 +120,19 @@ impl std::fmt::Display for StepError {
 }
 
 impl std::error::Error for StepError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_time_summed_from_steps_is_told_as_the_time_it_stands_for() {
+        let t_s = (0..2970).fold(0.0, |t: f64, _| t + 1e-3);
+        assert_ne!(t_s, 2.97, "the sum must carry float noise for this test to mean anything");
+        let told = StepError::Diverged { time_s: t_s }.describe(0.0);
+        assert!(told.ends_with("at t = 2.97 s"), "{told}");
+        // Beyond a nanosecond the time is told as it is.
+        let told = StepError::Diverged { time_s: 2.970_000_01 }.describe(0.0);
+        assert!(told.ends_with("at t = 2.97000001 s"), "{told}");
+    }
+}
