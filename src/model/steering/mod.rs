@@ -235,7 +235,7 @@ impl Steering {
     /// `aligning0_nm` of the step's start, k1 = (I - gamma h J)^-1 f(x0)
     /// into `stage`, and the road-wheel angle of the second stage's
     /// argument x0 + h k1, rad. At an exact fixed point (zero input and
-    /// moment, [`is_fixed_point`]) k1 is zero and the matrix is left to
+    /// moment, `is_fixed_point`) k1 is zero and the matrix is left to
     /// [`Steering::coupled_end`], which needs it only if the second stage
     /// moves the state.
     #[inline(always)]

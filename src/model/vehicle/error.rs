@@ -128,11 +128,17 @@ mod tests {
     #[test]
     fn a_time_summed_from_steps_is_told_as_the_time_it_stands_for() {
         let t_s = (0..2970).fold(0.0, |t: f64, _| t + 1e-3);
-        assert_ne!(t_s, 2.97, "the sum must carry float noise for this test to mean anything");
+        assert_ne!(
+            t_s, 2.97,
+            "the sum must carry float noise for this test to mean anything"
+        );
         let told = StepError::Diverged { time_s: t_s }.describe(0.0);
         assert!(told.ends_with("at t = 2.97 s"), "{told}");
         // Beyond a nanosecond the time is told as it is.
-        let told = StepError::Diverged { time_s: 2.970_000_01 }.describe(0.0);
+        let told = StepError::Diverged {
+            time_s: 2.970_000_01,
+        }
+        .describe(0.0);
         assert!(told.ends_with("at t = 2.97000001 s"), "{told}");
     }
 }
