@@ -9,6 +9,7 @@
 //! The formulation and the validity range of each equation are in
 //! docs/model.md, section 3 ("Large angles").
 
+use crate::model::fastmath::{Libm, Math};
 use crate::model::params::{check_specs, param_struct, ParamError};
 
 /// NHTSA's two-wheel-lift criterion: both wheels of one side at least
@@ -293,13 +294,20 @@ impl Support {
     /// walked counter-clockwise seen from above, has the support to its
     /// left: lever = cross(b - a, cg - a) / |b - a|.
     pub fn stability(&self) -> Stability {
+        self.stability_with::<Libm>()
+    }
+
+    /// [`Support::stability`] with the square root of `M` (the fast one
+    /// without hypot's rescaling: the edges are metres long).
+    #[inline(always)]
+    pub fn stability_with<M: Math>(&self) -> Stability {
         let mut lever_m = [0.0; 4];
         for (k, &(a, b)) in EDGES.iter().enumerate() {
             let (ax, ay) = self.contact_m[a];
             let (bx, by) = self.contact_m[b];
             let (ex, ey) = (bx - ax, by - ay);
             let (cx, cy) = (self.cg_m.0 - ax, self.cg_m.1 - ay);
-            lever_m[k] = (ex * cy - ey * cx) / ex.hypot(ey);
+            lever_m[k] = (ex * cy - ey * cx) / M::hypot(ex, ey);
         }
         Stability { lever_m }
     }

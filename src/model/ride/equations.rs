@@ -3,6 +3,7 @@
 //! (docs/model.md, section 3).
 
 use super::params::RideParams;
+use crate::model::fastmath::Math;
 use crate::model::rollover::{AxleRoll, LimitParams, Support};
 use crate::model::{Wheel, GRAVITY_M_S2};
 
@@ -348,7 +349,7 @@ pub fn wheel_hop_accelerations(
 /// acts along `gravity_m_s2` (road axes): the centre of gravity, at its
 /// height at rest H above the road, is projected on the road along it,
 /// H (g_x, g_y) / (-g_z) from its foot.
-pub fn support(
+pub fn support<M: Math>(
     r: &RideParams,
     c: &RideConstants,
     axles: &[AxleRoll; 2],
@@ -364,8 +365,8 @@ pub fn support(
     let ms = r.sprung_mass_kg;
     let mu = 2.0 * r.wheel_mass_kg;
     let m = ms + 2.0 * mu;
-    let mut cg_x = ms * r.cg_height_m * pitch_rad.sin();
-    let mut cg_y = -ms * c.roll_arm_m * roll_rad.sin();
+    let mut cg_x = ms * r.cg_height_m * M::sin(pitch_rad);
+    let mut cg_y = -ms * c.roll_arm_m * M::sin(roll_rad);
     for (k, axle) in axles.iter().enumerate() {
         cg_x += mu * c.wheel_x_m[2 * k];
         cg_y += mu * c.roll_centre_above_hub_m[k] * axle.sin;

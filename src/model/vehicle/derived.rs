@@ -9,6 +9,7 @@ use super::body::BodyConstants;
 use super::derivative::four;
 use super::evaluation::cpu_has_avx2;
 use super::{idx, Evaluation, State, VehicleParams};
+use crate::model::fastmath::{Fast, Libm, Math};
 use crate::model::ground::Ground;
 use crate::model::handling::{aero_drag_n, rolling_resistance_n};
 use crate::model::kingpin::KingpinGeometry;
@@ -84,22 +85,40 @@ impl Derived {
         )
     }
 
-    /// The gravity levers of the whole vehicle about the edges of its
-    /// support at state `x` on `ground` ([`ride::support`]).
+    /// [`Derived::stability_with`] by the functions of `p.sim.evaluation`,
+    /// as the step computes it.
     pub(super) fn stability(&self, p: &VehicleParams, x: &State, ground: &Ground) -> Stability {
+        match p.sim.evaluation {
+            Evaluation::Reference => self.stability_with::<Libm>(p, x, ground),
+            Evaluation::Fast | Evaluation::FastBaseline => {
+                self.stability_with::<Fast>(p, x, ground)
+            }
+        }
+    }
+
+    /// The gravity levers of the whole vehicle about the edges of its
+    /// support at state `x` on `ground` ([`ride::support`]), with the
+    /// sines and square roots of `M`.
+    #[inline(always)]
+    pub(super) fn stability_with<M: Math>(
+        &self,
+        p: &VehicleParams,
+        x: &State,
+        ground: &Ground,
+    ) -> Stability {
         let (axles, _) = ride::axle_rolls(
             &self.ride,
             four(x, idx::WHEEL_Z),
             four(x, idx::WHEEL_Z_RATE),
         );
-        ride::support(
+        ride::support::<M>(
             &p.ride,
             &self.ride,
             &axles,
             (x[idx::ROLL], x[idx::PITCH]),
             &ground.gravity_m_s2,
         )
-        .stability()
+        .stability_with::<M>()
     }
 
     pub(super) fn new(p: &VehicleParams) -> Self {

@@ -391,11 +391,11 @@ impl Vehicle {
         // Tip-over from statics: the whole centre of gravity crossed the
         // line of the outer contact points over this step, moving outwards.
         let d = &self.derived;
-        let after = d.stability(&self.params, &x1, &self.ground);
+        let after = d.stability_with::<M>(&self.params, &x1, &self.ground);
         // At the state the last step ended on: the same computation.
         let before = match (self.tyres_now.valid, self.tyres_now.stability) {
             (true, Some(s)) => s,
-            _ => d.stability(&self.params, x0, &self.ground),
+            _ => d.stability_with::<M>(&self.params, x0, &self.ground),
         };
         if let Some(edge) = after.tipped_since(&before) {
             (self.steering, self.firing) = saved;
