@@ -453,7 +453,7 @@ impl CoupledStage {
     #[inline(always)]
     pub fn storage() -> Self {
         CoupledStage {
-            matrix: Ros2Matrix::storage(),
+            matrix: Ros2Matrix::storage_for_one_step(),
             k1: [0.0; N],
             h: 0.0,
             input: 0.0,

@@ -1,8 +1,10 @@
 //! Integration of the steering ODE: the L-stable Rosenbrock method ROS2 with
 //! the analytic Jacobian and a linearly implicit Euler fallback, each
 //! solving (I - g h J) k = b through one factorisation of the scaled
-//! 11 x 11 matrix: its LU (the reference evaluation) or the explicit
-//! inverse of its reduced 7 x 7 system (the fast one, [`ReducedInverse`]).
+//! 11 x 11 matrix: its LU (the reference evaluation) or, in the fast one,
+//! the explicit inverse of its reduced 7 x 7 system for the substeps of an
+//! advance ([`ReducedInverse`]) and the reduced system's LU for the coupled
+//! step's single ROS2 step ([`ReducedLu`]).
 
 use super::equations::{rhs_with, Derived};
 use super::{SteeringParams, DE, N, OM, PD, PM, PS, RD, SW, SWR, TH, V, Y};
@@ -158,22 +160,8 @@ pub(super) fn reduced_inverse(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<Red
 /// shared matrix is not copied on its way to the substeps.
 #[inline(always)]
 fn reduced_inverse_into(out: &mut ReducedInverse, m: &[[f64; N]; N], scale: &[f64; N]) -> bool {
-    out.kinematic = KINEMATIC.map(|(a, r)| m[a][r] * scale[a] / scale[r]);
-    // Built element by element (and `e`, `y` below): arrays zeroed first
-    // and then overwritten cost a memset each.
-    let mut lu: [[f64; R]; R] = std::array::from_fn(|ri| {
-        let i = REDUCED[ri];
-        std::array::from_fn(|rj| {
-            let j = REDUCED[rj];
-            let mut v = m[i][j];
-            for &(angle, rate) in &KINEMATIC {
-                if rate == j {
-                    v -= m[i][angle] * m[angle][rate];
-                }
-            }
-            v
-        })
-    });
+    out.kinematic = kinematic_coefficients(m, scale);
+    let mut lu = reduced_matrix(m);
     let mut perm = [0usize; R];
     if !lu_factor(&mut lu, &mut perm) {
         return false;
@@ -246,6 +234,108 @@ fn reduced_inverse_into(out: &mut ReducedInverse, m: &[[f64; N]; N], scale: &[f6
     true
 }
 
+/// M[angle][rate] of each kinematic row of the scaled matrix `m`, times
+/// SCALE[angle]/SCALE[rate]: z_angle = b_angle - this z_rate unscaled.
+#[inline(always)]
+fn kinematic_coefficients(m: &[[f64; N]; N], scale: &[f64; N]) -> [f64; K] {
+    KINEMATIC.map(|(a, r)| m[a][r] * scale[a] / scale[r])
+}
+
+/// The reduced 7 x 7 matrix of `m` (rows and columns in [`REDUCED`] order):
+/// M[i][j] - M[i][angle] M[angle][rate] where j is a kinematic row's rate.
+#[inline(always)]
+fn reduced_matrix(m: &[[f64; N]; N]) -> [[f64; R]; R] {
+    // Built element by element (and `e`, `y` of the inverse): arrays zeroed
+    // first and then overwritten cost a memset each.
+    std::array::from_fn(|ri| {
+        let i = REDUCED[ri];
+        std::array::from_fn(|rj| {
+            let j = REDUCED[rj];
+            let mut v = m[i][j];
+            for &(angle, rate) in &KINEMATIC {
+                if rate == j {
+                    v -= m[i][angle] * m[angle][rate];
+                }
+            }
+            v
+        })
+    })
+}
+
+/// The LU of the reduced system itself, for a matrix that solves only
+/// twice (the coupled step's ROS2 stages): forming [`ReducedInverse`]'s map
+/// costs eleven substitutions, two solves by substitution two. The same
+/// elimination as the inverse, so equal to the full solve within rounding
+/// (tests).
+pub(super) struct ReducedLu {
+    lu: [[f64; R]; R],
+    perm: [usize; R],
+    /// M[i][angle] of each reduced row i and kinematic row's angle, divided
+    /// by SCALE[angle] (the eliminated angles' share of the right-hand side).
+    eliminated: [[f64; K]; R],
+    /// 1 / SCALE of each reduced unknown's row (b_s = b / S, exact).
+    inv_scale: [f64; R],
+    /// SCALE of each reduced unknown (z = S z_s, exact).
+    scale: [f64; R],
+    /// As [`ReducedInverse`]'s.
+    kinematic: [f64; K],
+}
+
+/// Factorises the scaled iteration matrix `m` (kinematic rows as the
+/// steering equations make them, `scale` as for [`reduced_inverse_into`])
+/// into `out`; false if it is singular.
+#[inline(always)]
+fn reduced_lu_into(out: &mut ReducedLu, m: &[[f64; N]; N], scale: &[f64; N]) -> bool {
+    out.kinematic = kinematic_coefficients(m, scale);
+    out.lu = reduced_matrix(m);
+    out.eliminated = std::array::from_fn(|ri| {
+        let i = REDUCED[ri];
+        std::array::from_fn(|k| m[i][KINEMATIC[k].0] / scale[KINEMATIC[k].0])
+    });
+    out.inv_scale = REDUCED.map(|i| 1.0 / scale[i]);
+    out.scale = REDUCED.map(|i| scale[i]);
+    lu_factor(&mut out.lu, &mut out.perm)
+}
+
+/// [`reduced_lu_into`] into a new value (the tests').
+#[cfg(test)]
+pub(super) fn reduced_lu(m: &[[f64; N]; N], scale: &[f64; N]) -> Option<ReducedLu> {
+    let mut r = ReducedLu::ZERO;
+    reduced_lu_into(&mut r, m, scale).then_some(r)
+}
+
+impl ReducedLu {
+    const ZERO: Self = ReducedLu {
+        lu: [[0.0; R]; R],
+        perm: [0; R],
+        eliminated: [[0.0; K]; R],
+        inv_scale: [0.0; R],
+        scale: [0.0; R],
+        kinematic: [0.0; K],
+    };
+
+    /// Solves (I - g J) z = b for the unscaled `b`.
+    #[inline(always)]
+    pub(super) fn solve(&self, b: &[f64; N]) -> [f64; N] {
+        let angles = KINEMATIC.map(|(a, _)| b[a]);
+        let rb: [f64; R] = std::array::from_fn(|ri| {
+            let e = &self.eliminated[ri];
+            let shared =
+                (e[0] * angles[0] + e[1] * angles[1]) + (e[2] * angles[2] + e[3] * angles[3]);
+            b[REDUCED[ri]] * self.inv_scale[ri] - shared
+        });
+        let y = lu_solve(&self.lu, &self.perm, &rb);
+        let mut z = [0.0; N];
+        for (ri, &i) in REDUCED.iter().enumerate() {
+            z[i] = y[ri] * self.scale[ri];
+        }
+        for (k, &(angle, rate)) in KINEMATIC.iter().enumerate() {
+            z[angle] = b[angle] - self.kinematic[k] * z[rate];
+        }
+        z
+    }
+}
+
 impl ReducedInverse {
     const ZERO: Self = ReducedInverse {
         columns: [[F64x4([0.0; 4]); 2]; N],
@@ -314,33 +404,42 @@ pub(super) fn iteration_matrix(j: &[[f64; N]; N], g: f64) -> [[f64; N]; N] {
 }
 
 /// The factorisation of the scaled iteration matrix a step uses: the full
-/// 11 x 11 LU (the reference evaluation, whose bits it keeps) or the
-/// reduced system's explicit inverse.
+/// 11 x 11 LU (the reference evaluation, whose bits it keeps), the
+/// reduced system's explicit inverse or its LU.
 // On the stack for one substep: boxing the large variant would allocate on
 // the stepping path.
 #[allow(clippy::large_enum_variant)]
 enum Factors {
     Full([[f64; N]; N], [usize; N]),
     Reduced(ReducedInverse),
+    ReducedLu(ReducedLu),
 }
 
 impl Factors {
     #[inline(always)]
     fn new<M: Math>(m: [[f64; N]; N]) -> Option<Self> {
         let mut f = Factors::Reduced(ReducedInverse::ZERO);
-        f.factor_into::<M>(m).then_some(f)
+        f.factor_into::<M>(m, Solves::Many).then_some(f)
     }
 
-    /// Factorises `m` into `self`, in place when the reduced form is used
-    /// (the fast path). Returns false if `m` is singular.
+    /// Factorises `m` into `self`, in place when a reduced form is used
+    /// (the fast path: its explicit inverse for many solves, its LU for
+    /// two). Returns false if `m` is singular.
     #[inline(always)]
-    fn factor_into<M: Math>(&mut self, mut m: [[f64; N]; N]) -> bool {
+    fn factor_into<M: Math>(&mut self, mut m: [[f64; N]; N], solves: Solves) -> bool {
         if !M::REFERENCE && has_kinematic_rows(&m) {
-            if !matches!(self, Factors::Reduced(_)) {
-                *self = Factors::Reduced(ReducedInverse::ZERO);
+            match solves {
+                Solves::Many if !matches!(self, Factors::Reduced(_)) => {
+                    *self = Factors::Reduced(ReducedInverse::ZERO);
+                }
+                Solves::Two if !matches!(self, Factors::ReducedLu(_)) => {
+                    *self = Factors::ReducedLu(ReducedLu::ZERO);
+                }
+                _ => {}
             }
             return match self {
                 Factors::Reduced(r) => reduced_inverse_into(r, &m, &SCALE),
+                Factors::ReducedLu(r) => reduced_lu_into(r, &m, &SCALE),
                 Factors::Full(..) => false,
             };
         }
@@ -356,8 +455,18 @@ impl Factors {
         match self {
             Factors::Full(lu, perm) => scaled_solve(lu, perm, b),
             Factors::Reduced(r) => r.solve(b),
+            Factors::ReducedLu(r) => r.solve(b),
         }
     }
+}
+
+/// How many solves a factorisation serves: which reduced form pays.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Solves {
+    /// The substeps of an advance (eight and more): the explicit inverse.
+    Many,
+    /// The coupled step's two ROS2 stages: the LU.
+    Two,
 }
 
 /// Solves (I - g J) k = b through the scaled LU.
@@ -379,15 +488,29 @@ pub(super) fn scaled_solve(lu: &[[f64; N]; N], perm: &[usize; N], b: &[f64; N]) 
 pub(super) struct Ros2Matrix {
     factors: Factors,
     h: f64,
+    solves: Solves,
 }
 
 impl Ros2Matrix {
-    /// Storage for [`ros2_matrix`] to fill (not yet a valid matrix).
+    /// Storage for [`ros2_matrix`] to fill (not yet a valid matrix), for
+    /// the substeps of an advance.
     #[inline(always)]
     pub(super) fn storage() -> Self {
         Ros2Matrix {
             factors: Factors::Reduced(ReducedInverse::ZERO),
             h: 0.0,
+            solves: Solves::Many,
+        }
+    }
+
+    /// [`Ros2Matrix::storage`] for a matrix that solves twice (one ROS2
+    /// step, the coupled step's).
+    #[inline(always)]
+    pub(super) fn storage_for_one_step() -> Self {
+        Ros2Matrix {
+            factors: Factors::ReducedLu(ReducedLu::ZERO),
+            h: 0.0,
+            solves: Solves::Two,
         }
     }
 
@@ -415,7 +538,7 @@ pub(super) fn ros2_matrix<M: Math>(
     let (f0, _) = rhs_with::<M, true>(p, d, x, theta_sw, t_align, &mut j);
     w.h = h;
     w.factors
-        .factor_into::<M>(iteration_matrix(&j, GAMMA * h))
+        .factor_into::<M>(iteration_matrix(&j, GAMMA * h), w.solves)
         .then_some(f0)
 }
 

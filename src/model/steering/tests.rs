@@ -140,7 +140,7 @@ fn the_coupled_step_skips_only_what_the_full_stages_would_return() {
         let angle = coupled.coupled_begin::<Fast>(&p, &c, h, 0.0, 0.0, &mut stage);
         coupled.coupled_end::<Fast>(&p, &c, &mut stage, aligning_end);
 
-        let mut m = Ros2Matrix::storage();
+        let mut m = Ros2Matrix::storage_for_one_step();
         let f0 = ros2_matrix::<Fast>(&mut m, &p, &d, &rest.x, h, 0.0, 0.0).expect("regular");
         let k1 = m.solve(&f0);
         assert_eq!(angle.to_bits(), (rest.x[DE] + h * k1[DE]).to_bits());
@@ -479,13 +479,13 @@ fn linearised_model_is_stable_at_operating_points() {
 }
 
 /// Solves the iteration matrix of `p` at state `x` for substeps `hs` by the
-/// full LU and by the explicit reduced inverse, on the scaled system itself
+/// full LU, by the explicit reduced inverse and by the reduced LU, on the scaled system itself
 /// and on the unscaled one through the scaling the solver uses, five
 /// right-hand sides each: asserts that every row agrees within 1e-12 of the
 /// LU solution's largest entry and returns the largest difference found so.
 fn assert_reduced_inverse_matches_lu(p: &SteeringParams, x: &[f64; N], hs: &[f64]) -> f64 {
     use super::solver::{
-        iteration_matrix, lu_factor, lu_solve, reduced_inverse, scaled_solve, SCALE,
+        iteration_matrix, lu_factor, lu_solve, reduced_inverse, reduced_lu, scaled_solve, SCALE,
     };
     let gamma = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
     let d = Derived::new(p);
@@ -507,13 +507,25 @@ fn assert_reduced_inverse_matches_lu(p: &SteeringParams, x: &[f64; N], hs: &[f64
         assert!(lu_factor(&mut full, &mut perm));
         let reduced = reduced_inverse(&m, &[1.0; N]).expect("regular");
         let unscaled = reduced_inverse(&m, &SCALE).expect("regular");
+        let reduced_lu_scaled = reduced_lu(&m, &[1.0; N]).expect("regular");
+        let reduced_lu_unscaled = reduced_lu(&m, &SCALE).expect("regular");
         for seed in 0..5 {
             let b: [f64; N] = std::array::from_fn(|i| ((i * 7 + seed * 3) % 11) as f64 - 5.0);
             let zf = lu_solve(&full, &perm, &b);
             close(&zf, &reduced.solve(&b), &format!("h {h}, scaled"));
+            close(
+                &zf,
+                &reduced_lu_scaled.solve(&b),
+                &format!("h {h}, scaled, LU"),
+            );
             let bu: [f64; N] = std::array::from_fn(|i| b[i] * SCALE[i]);
             let zu = scaled_solve(&full, &perm, &bu);
             close(&zu, &unscaled.solve(&bu), &format!("h {h}, unscaled"));
+            close(
+                &zu,
+                &reduced_lu_unscaled.solve(&bu),
+                &format!("h {h}, unscaled, LU"),
+            );
         }
     }
     worst
