@@ -271,6 +271,7 @@ impl Vehicle {
         x: &State,
         u: &StepInputs,
         wheels: &WheelForces,
+        ((s_roll, c_roll), (s_pitch, c_pitch)): ((f64, f64), (f64, f64)),
     ) -> VehicleLoads {
         let p = &self.params;
         let d = &self.derived;
@@ -296,8 +297,6 @@ impl Vehicle {
         // The recoil along the barrel, which rolls and pitches with the body:
         // body x is (cos theta, 0, -sin theta) on the road, body y
         // (sin theta sin phi, cos phi, cos theta sin phi).
-        let (s_roll, c_roll) = M::sin_cos(x[idx::ROLL]);
-        let (s_pitch, c_pitch) = M::sin_cos(x[idx::PITCH]);
         let recoil_road_x = recoil.force_x_n * c_pitch + recoil.force_y_n * s_pitch * s_roll;
         let recoil_road_y = recoil.force_y_n * c_roll;
         let recoil_up_n = recoil.force_y_n * c_pitch * s_roll - recoil.force_x_n * s_pitch;
@@ -355,7 +354,8 @@ impl Vehicle {
         u: &StepInputs,
         wheels: &WheelForces,
     ) -> Forces {
-        let loads = self.vehicle_loads::<M>(x, u, wheels);
+        let sin_cos_roll_pitch = (M::sin_cos(x[idx::ROLL]), M::sin_cos(x[idx::PITCH]));
+        let loads = self.vehicle_loads::<M>(x, u, wheels, sin_cos_roll_pitch);
         Forces {
             normal_load_n: wheels.normal_load_n,
             tyre_lateral_force_n: wheels.tyre.fy_n,
@@ -418,7 +418,8 @@ impl Vehicle {
         };
 
         // Handling, eqs. 14-17 (handling.rs, gun.rs).
-        let on_vehicle = self.vehicle_loads::<M>(x, u, wheels);
+        let on_vehicle =
+            self.vehicle_loads::<M>(x, u, wheels, (body.sin_cos_roll, body.sin_cos_pitch));
         let yaw_acc = on_vehicle.moments.total_nm() * d.inv.hull_yaw_inertia_1_kg_m2;
 
         // The sprung body's heave, roll and pitch (eqs. 1-3) coupled to a_x
