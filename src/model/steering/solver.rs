@@ -393,14 +393,21 @@ const SCALE_RATIO: [[f64; N]; N] = {
 /// Scaled copy of I - g J for the linear solves: S^-1 (I - g J) S.
 #[inline(always)]
 pub(super) fn iteration_matrix(j: &[[f64; N]; N], g: f64) -> [[f64; N]; N] {
-    let mut m = [[0.0; N]; N];
-    for i in 0..N {
-        for k in 0..N {
-            m[i][k] = -(g * j[i][k]) * SCALE_RATIO[i][k];
-        }
-        m[i][i] += 1.0;
-    }
+    let mut m = *j;
+    into_iteration_matrix(&mut m, g);
     m
+}
+
+/// [`iteration_matrix`] in place on the Jacobian `j` (the same bits), so
+/// that the 1 kB matrix is neither zeroed nor copied on the stepping path.
+#[inline(always)]
+pub(super) fn into_iteration_matrix(j: &mut [[f64; N]; N], g: f64) {
+    for (i, row) in j.iter_mut().enumerate() {
+        for (k, v) in row.iter_mut().enumerate() {
+            *v = -(g * *v) * SCALE_RATIO[i][k];
+        }
+        row[i] += 1.0;
+    }
 }
 
 /// The factorisation of the scaled iteration matrix a step uses: the full
@@ -419,15 +426,16 @@ impl Factors {
     #[inline(always)]
     fn new<M: Math>(m: [[f64; N]; N]) -> Option<Self> {
         let mut f = Factors::Reduced(ReducedInverse::ZERO);
-        f.factor_into::<M>(m, Solves::Many).then_some(f)
+        let mut m = m;
+        f.factor_into::<M>(&mut m, Solves::Many).then_some(f)
     }
 
     /// Factorises `m` into `self`, in place when a reduced form is used
     /// (the fast path: its explicit inverse for many solves, its LU for
     /// two). Returns false if `m` is singular.
     #[inline(always)]
-    fn factor_into<M: Math>(&mut self, mut m: [[f64; N]; N], solves: Solves) -> bool {
-        if !M::REFERENCE && has_kinematic_rows(&m) {
+    fn factor_into<M: Math>(&mut self, m: &mut [[f64; N]; N], solves: Solves) -> bool {
+        if !M::REFERENCE && has_kinematic_rows(m) {
             match solves {
                 Solves::Many if !matches!(self, Factors::Reduced(_)) => {
                     *self = Factors::Reduced(ReducedInverse::ZERO);
@@ -438,14 +446,14 @@ impl Factors {
                 _ => {}
             }
             return match self {
-                Factors::Reduced(r) => reduced_inverse_into(r, &m, &SCALE),
-                Factors::ReducedLu(r) => reduced_lu_into(r, &m, &SCALE),
+                Factors::Reduced(r) => reduced_inverse_into(r, m, &SCALE),
+                Factors::ReducedLu(r) => reduced_lu_into(r, m, &SCALE),
                 Factors::Full(..) => false,
             };
         }
         let mut perm = [0usize; N];
-        let regular = lu_factor(&mut m, &mut perm);
-        *self = Factors::Full(m, perm);
+        let regular = lu_factor(m, &mut perm);
+        *self = Factors::Full(*m, perm);
         regular
     }
 
@@ -537,9 +545,8 @@ pub(super) fn ros2_matrix<M: Math>(
     let mut j = [[0.0; N]; N];
     let (f0, _) = rhs_with::<M, true>(p, d, x, theta_sw, t_align, &mut j);
     w.h = h;
-    w.factors
-        .factor_into::<M>(iteration_matrix(&j, GAMMA * h), w.solves)
-        .then_some(f0)
+    into_iteration_matrix(&mut j, GAMMA * h);
+    w.factors.factor_into::<M>(&mut j, w.solves).then_some(f0)
 }
 
 /// One step of the L-stable second-order Rosenbrock method ROS2:
