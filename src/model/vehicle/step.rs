@@ -281,7 +281,8 @@ impl Vehicle {
         let u0 = self.step_inputs(dt_s, inputs);
         let angle0 = u0.road_wheel_angle_rad;
         let sc0 = M::sin_cos(angle0);
-        let x0 = self.x;
+        // Borrowed, not copied: the steering and the stages touch other fields.
+        let x0 = &self.x;
         let mut k = [State::zeros(); S];
         let mut stage = CoupledStage::storage();
         let angle_end = {
@@ -290,11 +291,11 @@ impl Vehicle {
                 Some(w) => w,
                 None => {
                     evaluated =
-                        kernels::tyres::run::<M>(self.derived.use_avx2, self, &x0, sc0, None);
+                        kernels::tyres::run::<M>(self.derived.use_avx2, self, x0, sc0, None);
                     &evaluated
                 }
             };
-            k[0] = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x0, &u0, w0);
+            k[0] = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, x0, &u0, w0);
             let aligning0_nm = self.front_aligning_nm(w0, angle0);
             let driver_input = self.driver_input(inputs);
             let steer_stage = kernels::coupled_steering_begin::run::<M>(
@@ -313,7 +314,7 @@ impl Vehicle {
         let mut last_sc = (f64::NAN, f64::NAN);
         let mut last_c = f64::NAN;
         for i in 1..S {
-            let mut xi = x0;
+            let mut xi = *x0;
             for (j, kj) in k.iter().enumerate().take(i) {
                 if rk.a[i][j] != 0.0 {
                     xi += *kj * (rk.a[i][j] * dt_s);
