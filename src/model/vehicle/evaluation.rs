@@ -222,6 +222,20 @@ kernel! {
 }
 
 kernel! {
+    /// [`rest_of_derivative`] into `out` (a stage of the coupled step's
+    /// array of stages: written in place, not returned and copied).
+    rest_of_derivative_into<M>(
+        v: &Vehicle,
+        x: &State,
+        u: &StepInputs,
+        wheels: &WheelForces,
+        out: &mut State,
+    ) -> () {
+        *out = v.derivative_with::<M>(x, u, Some(wheels));
+    }
+}
+
+kernel! {
     /// The four tyres at `x` ([`Vehicle::wheels_with`]), the load-dependent
     /// part of the fast tyres from `loads` if given.
     tyres<M>(v: &Vehicle, x: &State, steer_sin_cos: (f64, f64), loads: Option<&TyreLoads4>) -> WheelForces {

@@ -295,7 +295,14 @@ impl Vehicle {
                     &evaluated
                 }
             };
-            k[0] = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, x0, &u0, w0);
+            kernels::rest_of_derivative_into::run::<M>(
+                self.derived.use_avx2,
+                self,
+                x0,
+                &u0,
+                w0,
+                &mut k[0],
+            );
             let aligning0_nm = self.front_aligning_nm(w0, angle0);
             let driver_input = self.driver_input(inputs);
             let steer_stage = kernels::coupled_steering_begin::run::<M>(
@@ -334,8 +341,14 @@ impl Vehicle {
                 ..u0
             };
             let wi = kernels::tyres::run::<M>(self.derived.use_avx2, self, &xi, last_sc, None);
-            k[i] =
-                kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &xi, &ui, &wi);
+            kernels::rest_of_derivative_into::run::<M>(
+                self.derived.use_avx2,
+                self,
+                &xi,
+                &ui,
+                &wi,
+                &mut k[i],
+            );
             if i == S - 1 {
                 aligning_end_nm = self.front_aligning_nm(&wi, angle);
             }
