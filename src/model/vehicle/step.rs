@@ -321,8 +321,14 @@ impl Vehicle {
         let mut last_sc = (f64::NAN, f64::NAN);
         let mut last_c = f64::NAN;
         for i in 1..S {
-            let mut xi = *x0;
-            for (j, kj) in k.iter().enumerate().take(i) {
+            // x0 + the first term formed at once (the bits of x0 plus it,
+            // without a copy of x0 to add it to).
+            let mut xi = if rk.a[i][0] != 0.0 {
+                x0 + k[0] * (rk.a[i][0] * dt_s)
+            } else {
+                *x0
+            };
+            for (j, kj) in k.iter().enumerate().take(i).skip(1) {
                 if rk.a[i][j] != 0.0 {
                     xi += *kj * (rk.a[i][j] * dt_s);
                 }
