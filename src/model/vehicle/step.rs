@@ -281,7 +281,8 @@ impl Vehicle {
         let u0 = self.step_inputs(dt_s, inputs);
         let angle0 = u0.road_wheel_angle_rad;
         let sc0 = M::sin_cos(angle0);
-        let x0 = self.x;
+        // Borrowed, not copied: the steering and the stages touch other fields.
+        let x0 = &self.x;
         let mut k = [State::zeros(); S];
         let mut stage = CoupledStage::storage();
         let angle_end = {
@@ -290,11 +291,18 @@ impl Vehicle {
                 Some(w) => w,
                 None => {
                     evaluated =
-                        kernels::tyres::run::<M>(self.derived.use_avx2, self, &x0, sc0, None);
+                        kernels::tyres::run::<M>(self.derived.use_avx2, self, x0, sc0, None);
                     &evaluated
                 }
             };
-            k[0] = kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &x0, &u0, w0);
+            kernels::rest_of_derivative_into::run::<M>(
+                self.derived.use_avx2,
+                self,
+                x0,
+                &u0,
+                w0,
+                &mut k[0],
+            );
             let aligning0_nm = self.front_aligning_nm(w0, angle0);
             let driver_input = self.driver_input(inputs);
             let steer_stage = kernels::coupled_steering_begin::run::<M>(
@@ -313,8 +321,14 @@ impl Vehicle {
         let mut last_sc = (f64::NAN, f64::NAN);
         let mut last_c = f64::NAN;
         for i in 1..S {
-            let mut xi = x0;
-            for (j, kj) in k.iter().enumerate().take(i) {
+            // x0 + the first term formed at once (the bits of x0 plus it,
+            // without a copy of x0 to add it to).
+            let mut xi = if rk.a[i][0] != 0.0 {
+                x0 + k[0] * (rk.a[i][0] * dt_s)
+            } else {
+                *x0
+            };
+            for (j, kj) in k.iter().enumerate().take(i).skip(1) {
                 if rk.a[i][j] != 0.0 {
                     xi += *kj * (rk.a[i][j] * dt_s);
                 }
@@ -333,8 +347,14 @@ impl Vehicle {
                 ..u0
             };
             let wi = kernels::tyres::run::<M>(self.derived.use_avx2, self, &xi, last_sc, None);
-            k[i] =
-                kernels::rest_of_derivative::run::<M>(self.derived.use_avx2, self, &xi, &ui, &wi);
+            kernels::rest_of_derivative_into::run::<M>(
+                self.derived.use_avx2,
+                self,
+                &xi,
+                &ui,
+                &wi,
+                &mut k[i],
+            );
             if i == S - 1 {
                 aligning_end_nm = self.front_aligning_nm(&wi, angle);
             }
@@ -391,11 +411,11 @@ impl Vehicle {
         // Tip-over from statics: the whole centre of gravity crossed the
         // line of the outer contact points over this step, moving outwards.
         let d = &self.derived;
-        let after = d.stability(&self.params, &x1, &self.ground);
+        let after = d.stability_with::<M>(&self.params, &x1, &self.ground);
         // At the state the last step ended on: the same computation.
         let before = match (self.tyres_now.valid, self.tyres_now.stability) {
             (true, Some(s)) => s,
-            _ => d.stability(&self.params, x0, &self.ground),
+            _ => d.stability_with::<M>(&self.params, x0, &self.ground),
         };
         if let Some(edge) = after.tipped_since(&before) {
             (self.steering, self.firing) = saved;
