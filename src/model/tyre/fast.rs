@@ -356,7 +356,10 @@ impl PeakSlipTables {
 /// its tables again (for the benchmark of a cold construction and the
 /// cache's tests). Tyres alive keep theirs.
 pub fn clear_peak_slip_cache() {
-    peak_slip_cache().clear();
+    // The list's own buffer goes too, not only its entries: an importer
+    // that unloads the library next would otherwise lose it (valgrind's
+    // "definitely lost" after dlclose).
+    drop(std::mem::take(&mut *peak_slip_cache()));
 }
 
 /// The number of tyres whose tables are cached (at most
