@@ -9,7 +9,7 @@
 //!
 //! The bound: a state holds the model's dynamic state and the instance's
 //! values (the parameters and what they derive are shared with the
-//! instance), `size_of::<FmuState>()` bytes in one allocation, 2.3 KiB
+//! instance), `size_of::<FmuState>()` bytes in one allocation, 2.9 KiB
 //! (13.4 KiB when the audit measured 30 000 leaked cycles: +401 MB).
 //! 10^5 leaked states would add about 220 MiB; a leak of 134 bytes a cycle
 //! adds 13 MiB. The allowance of 8 MiB over the resident set after 2 000
