@@ -8,7 +8,8 @@
 //! contributions to the yaw rate at its peak and to the heading at 5 s, and
 //! the speed lost to the shot; `-- --governor` runs the same with the
 //! optional PI speed governor (3 000 N m per m/s, 1 500 N m per m) in place
-//! of the held throttle.
+//! of the held throttle; `-- --markdown` prints the same, rounded, as the
+//! table of docs/validation.md ("Where the yaw comes from").
 use std::process::ExitCode;
 
 use armoured_vehicle::model::gun::Ammunition;
@@ -28,18 +29,26 @@ fn parts(m: &YawMoments) -> [f64; 6] {
 }
 
 fn main() -> ExitCode {
-    let governor = match std::env::args().nth(1).as_deref() {
-        None => false,
-        Some("--governor") => true,
-        Some(other) => {
-            eprintln!(
-                "yaw_decomposition: unknown argument {other:?} (expected nothing or --governor)"
-            );
-            return ExitCode::from(2);
+    let (mut governor, mut markdown) = (false, false);
+    for arg in std::env::args().skip(1) {
+        match arg.as_str() {
+            "--governor" => governor = true,
+            "--markdown" => markdown = true,
+            other => {
+                eprintln!(
+                    "yaw_decomposition: unknown argument {other:?} (expected --governor, --markdown)"
+                );
+                return ExitCode::from(2);
+            }
         }
-    };
-    println!("contributions [front tyres, rear tyres, aligning, longitudinal, recoil, turret] in rad/s (yaw rate at its peak) and rad (heading at 5 s)");
-    println!("case | peak yaw rate at t | its contributions | heading at 5 s | its contributions (sum) | speed change km/h");
+    }
+    if markdown {
+        println!("| case | peak yaw rate rad/s (at s) | its contributions, rad/s | heading at 5 s, rad | its contributions, rad | speed change km/h |");
+        println!("|---|---|---|---|---|---|");
+    } else {
+        println!("contributions [front tyres, rear tyres, aligning, longitudinal, recoil, turret] in rad/s (yaw rate at its peak) and rad (heading at 5 s)");
+        println!("case | peak yaw rate at t | its contributions | heading at 5 s | its contributions (sum) | speed change km/h");
+    }
     for (case, _) in paper_cases() {
         let mut p = VehicleParams::default();
         p.sim.initial_speed_m_s = case.speed_km_h / 3.6;
@@ -98,6 +107,21 @@ fn main() -> ExitCode {
                 .collect::<Vec<_>>()
                 .join(", ")
         };
+        let speed_change_km_h = (o.longitudinal_speed_m_s - case.speed_km_h / 3.6) * 3.6;
+        if markdown {
+            println!(
+                "| {}, {round}, {} | {:+.4} ({:.2}) | {} | {:+.3} | {} | {:+.1} |",
+                case.speed_km_h,
+                case.bearing_deg,
+                peak.0,
+                peak.1,
+                fmt(&peak.2, 3),
+                o.yaw_angle_rad,
+                fmt(&heading, 2),
+                speed_change_km_h
+            );
+            continue;
+        }
         println!(
             "{} km/h {round} {} deg | {:+.4} at {:.2} s | [{}] | {:+.4} | [{}] ({:+.4}) | {:+.2}",
             case.speed_km_h,
@@ -108,7 +132,7 @@ fn main() -> ExitCode {
             o.yaw_angle_rad,
             fmt(&heading, 3),
             heading.iter().sum::<f64>(),
-            (o.longitudinal_speed_m_s - case.speed_km_h / 3.6) * 3.6
+            speed_change_km_h
         );
     }
     ExitCode::SUCCESS

@@ -11,14 +11,22 @@ Two kinds of generated text live in the Markdown files of DOCUMENTS:
   repository root; a leading ``python`` is this interpreter). Options follow
   the command, each after `` ; ``: ``lines "FIRST" .. "LAST"`` keeps only the
   printed lines from the first starting with FIRST to the next starting with
-  LAST; ``fenced`` puts them in a ``text`` code block.
+  LAST; ``fenced`` puts them in a ``text`` code block; ``slow`` marks a
+  region whose figures come from an expensive run (the study, the
+  manoeuvres, the calibration, the benchmarks): its command is
+  ``python scripts/readme_figures.py cached FILE`` and prints the output that
+  ``scripts/regenerate_figures.sh`` saved from that run, so only ``--slow``
+  (which the script passes) regenerates or checks it.
 
 ``--check`` runs everything and fails (exit 1, with a diff) where a document
 differs from what its command prints; ``--write`` rewrites the documents;
 ``--figure`` draws ``docs/figures/readme_overview.png`` (the README's figure).
 ``headline`` and ``io-table`` print the README's headline result and its
-table of inputs and outputs (both from the built FMU).
-Rerun ``--write`` after a change of the physics or of the variable table.
+table of inputs and outputs (both from the built FMU); ``cached FILE``
+prints a saved output (``out/figures/``) or says which run makes it.
+After a change of the physics run ``scripts/regenerate_figures.sh`` (every
+figure, docs/architecture.md says what each step regenerates); after a
+change of the variable table or of an example, ``--write``.
 """
 
 from __future__ import annotations
@@ -38,7 +46,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 #: the documents whose examples and printed regions are generated
-DOCUMENTS = ("README.md", "examples/control/README.md", "docs/control.md")
+DOCUMENTS = ("README.md", "examples/control/README.md", "docs/control.md", "docs/model.md",
+             "docs/validation.md", "docs/manoeuvres.md", "docs/steering.md", "docs/performance.md")
+#: where scripts/regenerate_figures.sh saves what the expensive runs print
+CACHE = ROOT / "out" / "figures"
 FIGURE = ROOT / "docs" / "figures" / "readme_overview.png"
 
 _LINES = r"(?:(?!```).*\n)*?"      # whole lines, none a fence
@@ -89,8 +100,10 @@ def run_printed(cmd: str, first: str | None, last: str | None) -> str:
     return "".join(lines[i:j + 1])
 
 
-def regenerate(text: str) -> str:
-    """TEXT with every example's output and every printed region as printed now."""
+def regenerate(text: str, slow: bool = False) -> str:
+    """TEXT with every example's output and every printed region as printed
+    now; the regions marked ``slow`` only with SLOW (they read the saved
+    output of an expensive run), else as they stand."""
     def example(m):
         out = run_example(m["code"])
         return m[0][:m.start("out") - m.start()] + out + "```\n"
@@ -99,17 +112,36 @@ def regenerate(text: str) -> str:
     def printed(m):
         cmd, *options = m["directive"].split(" ; ")
         first = last = None
-        fenced = False
+        fenced = is_slow = False
         for o in options:
             if o == "fenced":
                 fenced = True
+            elif o == "slow":
+                is_slow = True
             elif (lm := LINES.match(o)):
                 first, last = lm["first"], lm["last"]
             else:
                 raise CommandFailed(f"printed-by: unknown option {o!r} in {m['directive']!r}")
+        if is_slow and not slow:
+            return m[0]
         out = run_printed(cmd, first, last)
         return m["head"] + ("```text\n" + out + "```\n" if fenced else out) + m["tail"]
     return PRINTED.sub(printed, text)
+
+
+def regions(text: str) -> list[tuple[str, list[str]]]:
+    """(command, options) of every printed region of TEXT."""
+    return [(d.split(" ; ")[0], d.split(" ; ")[1:]) for d in (m["directive"] for m in PRINTED.finditer(text))]
+
+
+def cached(name: str) -> None:
+    """Print out/figures/NAME, the saved output of an expensive run."""
+    path = CACHE / name
+    if not path.is_file():
+        print(f"readme_figures: {path.relative_to(ROOT)} is missing: scripts/regenerate_figures.sh "
+              f"saves it from the run that prints it", file=sys.stderr)
+        sys.exit(1)
+    sys.stdout.write(path.read_text())
 
 
 def examples(text: str) -> dict[str, tuple[str, str]]:
@@ -257,10 +289,20 @@ def main(argv=None) -> int:
     g.add_argument("--check", action="store_true", help="fail where a document differs from what is printed")
     g.add_argument("--write", action="store_true", help="rewrite the documents with what is printed")
     g.add_argument("--figure", action="store_true", help="draw docs/figures/readme_overview.png")
-    ap.add_argument("what", nargs="?", choices=("headline", "io-table"), help="print one generated part")
+    ap.add_argument("--slow", action="store_true",
+                    help="with --check or --write: also the regions marked slow (from out/figures/)")
+    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached"), help="print one generated part")
+    ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table")
+        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE")
+    if (a.what == "cached") != (a.file is not None):
+        ap.error("cached takes one FILE, and only cached does")
+    if a.slow and not (a.check or a.write):
+        ap.error("--slow goes with --check or --write")
+    if a.what == "cached":
+        cached(a.file)
+        return 0
     if a.what == "headline":
         headline()
         return 0
@@ -275,7 +317,7 @@ def main(argv=None) -> int:
         path = ROOT / doc
         text = path.read_text()
         try:
-            new = regenerate(text)
+            new = regenerate(text, slow=a.slow)
         except CommandFailed as e:
             print(f"{doc}: {e}", file=sys.stderr)
             return 1
