@@ -135,10 +135,11 @@ def regions(text: str) -> list[tuple[str, list[str]]]:
 
 
 def cached(name: str) -> None:
-    """Print out/figures/NAME, the saved output of an expensive run."""
-    path = CACHE / name
+    """Print out/figures/NAME ($FIGURES_CACHE/NAME), the saved output of an
+    expensive run."""
+    path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
     if not path.is_file():
-        print(f"readme_figures: {path.relative_to(ROOT)} is missing: scripts/regenerate_figures.sh "
+        print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh "
               f"saves it from the run that prints it", file=sys.stderr)
         sys.exit(1)
     sys.stdout.write(path.read_text())

@@ -1,9 +1,12 @@
 """The documentation says what the code does.
 
 - The README's examples run as printed (extracted from the README) and print
-  the text the README shows; every printed region of the README and of
-  examples/control/README.md is what its command prints now
-  (scripts/readme_figures.py; `--write` regenerates them).
+  the text the README shows; every printed region of the README and of the
+  docs of readme_figures.DOCUMENTS is what its command prints now
+  (scripts/readme_figures.py; `--write` regenerates them); the regions marked
+  slow (from the study, the manoeuvres, the driver sensitivity) name an
+  output that scripts/regenerate_figures.sh saves, and `--slow` fills them
+  from it.
 - The README's performance summary is drawn from docs/performance.md's tables.
 - Every variable name a description quotes is a variable of that FMU.
 - Each FMU carries the page of its own API (documentation/index.html), whose
@@ -57,6 +60,52 @@ def test_regions_exist_where_figures_are_shown():
         assert f"<!-- printed-by: python scripts/{what} -->" in readme
     control = (ROOT / "examples" / "control" / "README.md").read_text()
     assert control.count("<!-- printed-by: python examples/control/") == 2
+
+
+def _slow_regions():
+    return [(doc, cmd, options) for doc in readme_figures.DOCUMENTS
+            for cmd, options in readme_figures.regions((ROOT / doc).read_text()) if "slow" in options]
+
+
+def test_slow_regions_read_what_the_regeneration_script_saves():
+    script = (ROOT / "scripts" / "regenerate_figures.sh").read_text()
+    slow = _slow_regions()
+    assert {doc for doc, _, _ in slow} == {"docs/validation.md", "docs/manoeuvres.md"}
+    for doc, cmd, options in slow:
+        prog, what, name = cmd.split()[1:]
+        assert (prog, what) == ("scripts/readme_figures.py", "cached"), (doc, cmd)
+        # the script writes each saved output into $CACHE (out/figures/)
+        assert f'"$CACHE/{name}"' in script or f'"$CACHE/{name.split("/")[0]}"' in script, (doc, name)
+    # every other printed region of the docs runs in the check, and none reads a saved output
+    for doc in readme_figures.DOCUMENTS:
+        for cmd, options in readme_figures.regions((ROOT / doc).read_text()):
+            assert ("slow" in options) == (" cached " in f" {cmd} "), (doc, cmd)
+
+
+def test_slow_regions_are_filled_from_the_saved_output_only_with_slow(tmp_path, monkeypatch):
+    text = (ROOT / "docs" / "manoeuvres.md").read_text()
+    assert readme_figures.regenerate(text) == text            # without --slow: left as they stand
+    printed = ("== a manoeuvre [paper]: its title [1.0 s]\n  a metric: 1 deg/g\n\n"
+               "== report: every standard's metrics per vehicle\n"
+               "| manoeuvre | metric | paper | engineering |\n|---|---|---|---|\n"
+               "| iso3888-2-shot-in-lane-change | least peak curvature | 1 1/m | 2 1/m |\n"
+               "wrote metrics.md, metrics.json and 0 figures to /tmp/man\n")
+    (tmp_path / "manoeuvres.txt").write_text(printed)
+    monkeypatch.setenv("FIGURES_CACHE", str(tmp_path))
+    readme_figures._printed.cache_clear()
+    try:
+        new = readme_figures.regenerate(text, slow=True)
+    finally:
+        readme_figures._printed.cache_clear()
+    assert "```text\n" + printed + "```\n<!-- end printed-by -->" in new
+    table = printed.split("\n\n== report: every standard's metrics per vehicle\n")[1].split("wrote")[0]
+    assert "stands):\n\n" in text and "-->\n" + table + "<!-- end printed-by -->" in new
+    assert new.count("<!-- end printed-by -->") == text.count("<!-- end printed-by -->")
+    # a missing saved output is an error that names the script, not an empty region
+    monkeypatch.setenv("FIGURES_CACHE", str(tmp_path / "none"))
+    with pytest.raises(readme_figures.CommandFailed, match="regenerate_figures.sh"):
+        readme_figures.regenerate(text, slow=True)
+    readme_figures._printed.cache_clear()
 
 
 def test_a_stale_figure_is_caught():
