@@ -23,7 +23,9 @@ differs from what its command prints; ``--write`` rewrites the documents;
 ``--figure`` draws ``docs/figures/readme_overview.png`` (the README's figure).
 ``headline`` and ``io-table`` print the README's headline result and its
 table of inputs and outputs (both from the built FMU); ``cached FILE``
-prints a saved output (``out/figures/``) or says which run makes it.
+prints a saved output (``out/figures/``) or says which run makes it;
+``study-table`` prints docs/validation.md's table of the study from the
+study's saved ``table.csv``.
 After a change of the physics run ``scripts/regenerate_figures.sh`` (every
 figure, docs/architecture.md says what each step regenerates); after a
 change of the variable table or of an example, ``--write``.
@@ -248,6 +250,50 @@ def _start(v) -> str:
     return f"{v.start * v.display_factor + v.display_offset:g} {v.display_unit}"
 
 
+# --- docs/validation.md's table, from the study's table.csv -------------------
+
+def study_table(name: str = "study/table.csv") -> None:
+    """docs/validation.md's table of the study (python -m study), in SI units
+    (rad/s, rad, m, N), from the table.csv scripts/regenerate_figures.sh
+    saved in out/figures/ (the study's own table.md is in display units)."""
+    import csv
+    import io
+
+    from study.simulate import CONDITIONS
+
+    path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+    if not path.is_file():
+        print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
+              f"python -m study", file=sys.stderr)
+        sys.exit(1)
+    rows = list(csv.DictReader(io.StringIO(path.read_text())))
+    print("| case | steering | outcome | peak yaw rate rad/s | paper | diff | peak yaw angle rad | paper | diff "
+          "| peak lateral displacement m | paper | diff | peak roll deg | min normal load N | lift-off s |")
+    print("|" + "---|" * 15)
+
+    def num(text):
+        return float(text) if text not in ("", "nan") else math.nan
+
+    for r in rows:
+        outcome = r["outcome"] if r["outcome"] == "completed" else \
+            f"**{r['outcome'].replace('_', ' ')}** at {num(r['outcome_time [s]']):.3f} s"
+        cells = [r["case"], CONDITIONS.get(r["steering"], r["steering"]), outcome]
+        for key, to_si, digits in (("peak_abs_yaw_rate [deg/s]", math.radians, 4),
+                                   ("peak_abs_yaw_angle [deg]", math.radians, 4),
+                                   ("peak_abs_lateral_displacement [m]", float, 3)):
+            stem = key.split(" ")[0]
+            v, paper = num(r[key]), num(r[f"paper_{key}"])
+            diff = num(r[f"rel_diff_{stem} [1]"])
+            cells += ["—" if math.isnan(v) else f"{to_si(v):.{digits}f}",
+                      "—" if math.isnan(paper) else f"{to_si(paper):.3g}",
+                      "—" if math.isnan(diff) else f"{100 * diff:+.0f} %"]
+        roll, load, lift = (num(r[k]) for k in ("peak_abs_roll_angle [deg]", "min_normal_load [kN]",
+                                                 "lift_off_duration [s]"))
+        cells += ["—" if math.isnan(roll) else f"{roll:.1f}", "—" if math.isnan(load) else f"{1e3 * load:.0f}",
+                  "—" if math.isnan(lift) else f"{lift:.3f}"]
+        print("| " + " | ".join(cells) + " |")
+
+
 # --- the overview figure ----------------------------------------------------
 
 def figure() -> None:
@@ -292,17 +338,20 @@ def main(argv=None) -> int:
     g.add_argument("--figure", action="store_true", help="draw docs/figures/readme_overview.png")
     ap.add_argument("--slow", action="store_true",
                     help="with --check or --write: also the regions marked slow (from out/figures/)")
-    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached"), help="print one generated part")
+    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table"), help="print one generated part")
     ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE")
+        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table")
     if (a.what == "cached") != (a.file is not None):
         ap.error("cached takes one FILE, and only cached does")
     if a.slow and not (a.check or a.write):
         ap.error("--slow goes with --check or --write")
     if a.what == "cached":
         cached(a.file)
+        return 0
+    if a.what == "study-table":
+        study_table()
         return 0
     if a.what == "headline":
         headline()

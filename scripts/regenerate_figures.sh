@@ -8,7 +8,7 @@
 # STEP is one of: build study manoeuvres drivers pictures calibrate bench write
 #   build       the release examples and the FMU of this commit
 #   study       python -m study --dpi 70 (both vehicles, both steering conditions):
-#               its PNGs into docs/figures/, its table.md to out/figures/study/
+#               its PNGs into docs/figures/, its table.csv (validation.md's table) in out/figures/study/
 #   manoeuvres  python -m study manoeuvres --out /tmp/man --dpi 70: what it prints to
 #               out/figures/manoeuvres.txt, its PNGs into docs/figures/manoeuvres/
 #   drivers     python -m study driver-sensitivity: what it prints to

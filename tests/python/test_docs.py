@@ -72,14 +72,16 @@ def test_slow_regions_read_what_the_regeneration_script_saves():
     slow = _slow_regions()
     assert {doc for doc, _, _ in slow} == {"docs/validation.md", "docs/manoeuvres.md"}
     for doc, cmd, options in slow:
-        prog, what, name = cmd.split()[1:]
-        assert (prog, what) == ("scripts/readme_figures.py", "cached"), (doc, cmd)
-        # the script writes each saved output into $CACHE (out/figures/)
-        assert f'"$CACHE/{name}"' in script or f'"$CACHE/{name.split("/")[0]}"' in script, (doc, name)
+        prog, what, *name = cmd.split()[1:]
+        assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table"), (doc, cmd)
+        # the script writes each saved output into $CACHE (out/figures/): the study its folder
+        name = name[0] if what == "cached" else "study"
+        assert f'"$CACHE/{name}"' in script, (doc, name)
     # every other printed region of the docs runs in the check, and none reads a saved output
     for doc in readme_figures.DOCUMENTS:
         for cmd, options in readme_figures.regions((ROOT / doc).read_text()):
-            assert ("slow" in options) == (" cached " in f" {cmd} "), (doc, cmd)
+            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"])
+            assert ("slow" in options) == reads_saved, (doc, cmd)
 
 
 def test_slow_regions_are_filled_from_the_saved_output_only_with_slow(tmp_path, monkeypatch):
@@ -106,6 +108,30 @@ def test_slow_regions_are_filled_from_the_saved_output_only_with_slow(tmp_path, 
     with pytest.raises(readme_figures.CommandFailed, match="regenerate_figures.sh"):
         readme_figures.regenerate(text, slow=True)
     readme_figures._printed.cache_clear()
+
+
+def test_the_study_table_is_the_studys_csv_in_si_units(tmp_path, monkeypatch):
+    """One row of a study's table.csv (display units) comes out as
+    docs/validation.md's row: rad/s, rad, m, N."""
+    import csv
+
+    head = ["case", "steering", "outcome", "outcome_time [s]"]
+    row = ["40kmh-75mm-45deg", "held", "completed", "5.0"]
+    for key, v, paper, diff in (("peak_abs_yaw_rate [deg/s]", 8.781978, 4.870141, 0.8032),
+                                ("peak_abs_yaw_angle [deg]", 2.276418, 1.489690, 0.5281),
+                                ("peak_abs_lateral_displacement [m]", 1.088138, 1.1, -0.0108)):
+        stem = key.split(" ")[0]
+        head += [key, f"paper_{key}", f"rel_diff_{stem} [1]"]
+        row += [v, paper, diff]
+    head += ["peak_abs_roll_angle [deg]", "min_normal_load [kN]", "lift_off_duration [s]"]
+    row += [13.38388, 2.3154, 0.529]
+    (tmp_path / "study").mkdir()
+    with open(tmp_path / "study" / "table.csv", "w", newline="") as f:
+        csv.writer(f).writerows([head, row])
+    monkeypatch.setenv("FIGURES_CACHE", str(tmp_path))
+    out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-table"])
+    assert out.splitlines()[2] == ("| 40kmh-75mm-45deg | steering wheel held | completed | 0.1533 | 0.085 | +80 % "
+                                   "| 0.0397 | 0.026 | +53 % | 1.088 | 1.1 | -1 % | 13.4 | 2315 | 0.529 |")
 
 
 def test_a_stale_figure_is_caught():
