@@ -3,18 +3,22 @@
 //!
 //! `cargo run --release --example tyre_load` prints a table from 0 to twice
 //! the static front load; `-- --csv` prints the same at 0.5 kN steps for
-//! `scripts/plot_tyre_load.py` (docs/figures/tyre_load.png).
+//! `scripts/plot_tyre_load.py` (docs/figures/tyre_load.png); `-- --markdown`
+//! prints the table as docs/model.md shows it.
 use std::process::ExitCode;
 
 use armoured_vehicle::model::tyre::{cornering_stiffness_n_rad, factors, TyreParams};
 use armoured_vehicle::model::{Vehicle, VehicleParams};
 
 fn main() -> ExitCode {
-    let csv = match std::env::args().nth(1).as_deref() {
-        None => false,
-        Some("--csv") => true,
+    let (csv, markdown) = match std::env::args().nth(1).as_deref() {
+        None => (false, false),
+        Some("--csv") => (true, false),
+        Some("--markdown") => (false, true),
         Some(other) => {
-            eprintln!("tyre_load: unknown argument {other:?} (expected nothing or --csv)");
+            eprintln!(
+                "tyre_load: unknown argument {other:?} (expected nothing, --csv or --markdown)"
+            );
             return ExitCode::from(2);
         }
     };
@@ -50,6 +54,34 @@ fn main() -> ExitCode {
         }
         return ExitCode::SUCCESS;
     }
+    let loads = [
+        (2000.0, ""),
+        (statics[2], " (rear static)"),
+        (10_000.0, ""),
+        (statics[0], " (front static)"),
+        (20_000.0, ""),
+        (25_000.0, ""),
+        (2.0 * statics[0], " (2x front static)"),
+    ];
+    if markdown {
+        println!("| load kN | C_alpha kN/rad | C_alpha / Fz per deg | peak F_y kN (mu_y) | peak F_x kN | 1987 set as published: C_alpha kN/rad, peak F_y kN |");
+        println!("|---|---|---|---|---|---|");
+        for (fz, label) in loads {
+            let (k, dy, dx, k87, dy87) = row(fz);
+            println!(
+                "| {:.2}{label} | {:.1} | {:.3} | {:.2} ({:.2}) | {:.2} | {:.1}, {:.2} |",
+                fz * 1e-3,
+                k * 1e-3,
+                (k / fz).to_radians(),
+                dy * 1e-3,
+                dy / fz,
+                dx * 1e-3,
+                k87 * 1e-3,
+                dy87 * 1e-3
+            );
+        }
+        return ExitCode::SUCCESS;
+    }
     println!(
         "static loads: front {:.0} N, rear {:.0} N; load scale lambda = {:.3}; rated load {:.0} N",
         statics[0],
@@ -58,15 +90,7 @@ fn main() -> ExitCode {
         model.rated_load_n
     );
     println!("load kN | C_alpha kN/rad | C_alpha/Fz 1/deg | peak Fy kN | mu_y | peak Fx kN | 1987 set as published: C_alpha kN/rad, peak Fy kN");
-    for fz in [
-        2000.0,
-        statics[2],
-        10_000.0,
-        statics[0],
-        20_000.0,
-        25_000.0,
-        2.0 * statics[0],
-    ] {
+    for (fz, _) in loads {
         let (k, dy, dx, k87, dy87) = row(fz);
         println!(
             "{:7.2} | {:14.1} | {:16.3} | {:10.2} | {:4.2} | {:10.2} | {:.1}, {:.2}",
