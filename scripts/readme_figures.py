@@ -24,8 +24,9 @@ differs from what its command prints; ``--write`` rewrites the documents;
 ``headline`` and ``io-table`` print the README's headline result and its
 table of inputs and outputs (both from the built FMU); ``cached FILE``
 prints a saved output (``out/figures/``) or says which run makes it;
-``study-table`` prints docs/validation.md's table of the study from the
-study's saved ``table.csv``.
+``study-table`` and ``study-summary`` print docs/validation.md's table of
+the study and of its summary lines from the study's saved ``table.csv`` and
+``table.md``.
 After a change of the physics run ``scripts/regenerate_figures.sh`` (every
 figure, docs/architecture.md says what each step regenerates); after a
 change of the variable table or of an example, ``--write``.
@@ -294,6 +295,37 @@ def study_table(name: str = "study/table.csv") -> None:
         print("| " + " | ".join(cells) + " |")
 
 
+SUMMARY_LINE = re.compile(
+    r"^- (?P<cond>[^:]+): over (?P<n>\d+) figures, median error (?P<median>\d+ %), worst (?P<worst>[+-]\d+ %) "
+    r"\((?P<what>[^,]+), (?P<case>[^)]+)\); (?P<w15>\d+) within 15 %, (?P<w30>\d+) within 30 %, "
+    r"(?P<w2>\d+) within a factor of 2(?:; (?P<trends>\d+ of \d+) of the paper's trends hold)?")
+CASE_NAME = re.compile(r"^(?P<speed>\d+)kmh-(?P<round>\d+)mm-(?P<bearing>\d+)deg$")
+
+
+def study_summary(name: str = "study/table.md") -> None:
+    """docs/validation.md's table of the study's summary lines (one per
+    steering condition), from the table.md scripts/regenerate_figures.sh
+    saved in out/figures/."""
+    path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+    if not path.is_file():
+        print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
+              f"python -m study", file=sys.stderr)
+        sys.exit(1)
+    lines = [m for line in path.read_text().splitlines() if (m := SUMMARY_LINE.match(line))]
+    if not lines:
+        print(f"readme_figures: {path} has no summary line", file=sys.stderr)
+        sys.exit(1)
+    figures = {m["n"] for m in lines}
+    print(f"| condition | median \\|error\\| ({' / '.join(sorted(figures))} figures) | worst | within 15 % "
+          f"| within 30 % | within a factor of 2 | the paper's trends holding |")
+    print("|---|---|---|---|---|---|---|")
+    for m in lines:
+        c = CASE_NAME.match(m["case"])
+        case = f"{c['speed']} km/h, {c['round']} mm, {c['bearing']} deg" if c else m["case"]
+        print(f"| {m['cond']} | {m['median']} | {m['worst']} ({m['what']}, {case}) | {m['w15']} | {m['w30']} "
+              f"| {m['w2']} | {m['trends'] or '-'} |")
+
+
 # --- the overview figure ----------------------------------------------------
 
 def figure() -> None:
@@ -338,11 +370,11 @@ def main(argv=None) -> int:
     g.add_argument("--figure", action="store_true", help="draw docs/figures/readme_overview.png")
     ap.add_argument("--slow", action="store_true",
                     help="with --check or --write: also the regions marked slow (from out/figures/)")
-    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table"), help="print one generated part")
+    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table", "study-summary"), help="print one generated part")
     ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table")
+        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table, study-summary")
     if (a.what == "cached") != (a.file is not None):
         ap.error("cached takes one FILE, and only cached does")
     if a.slow and not (a.check or a.write):
@@ -352,6 +384,9 @@ def main(argv=None) -> int:
         return 0
     if a.what == "study-table":
         study_table()
+        return 0
+    if a.what == "study-summary":
+        study_summary()
         return 0
     if a.what == "headline":
         headline()

@@ -8,7 +8,8 @@
 # STEP is one of: build study manoeuvres drivers pictures calibrate bench write
 #   build       the release examples and the FMU of this commit
 #   study       python -m study --dpi 70 (both vehicles, both steering conditions):
-#               its PNGs into docs/figures/, its table.csv (validation.md's table) in out/figures/study/
+#               its PNGs into docs/figures/, its table.csv and table.md (validation.md's
+#               two tables of the study) in out/figures/study/
 #   manoeuvres  python -m study manoeuvres --out /tmp/man --dpi 70: what it prints to
 #               out/figures/manoeuvres.txt, its PNGs into docs/figures/manoeuvres/
 #   drivers     python -m study driver-sensitivity: what it prints to
@@ -112,7 +113,7 @@ fi
 for p in "${pids[@]}"; do wait "$p"; done
 if wanted study; then
     copy_shown "$CACHE/study" docs/figures
-    hand+=("docs/validation.md: the summary-lines table (\"The study's summary lines\") and the per-quantity ratios below it from the summary lines at the end of $LOG/study.out; \"Each vehicle against the paper\" from $CACHE/study/vehicles.md; the roll angles and lift-off figures quoted in the prose")
+    hand+=("docs/validation.md: the per-quantity ratios below the summary-lines table (from $CACHE/study/table.csv); \"Each vehicle against the paper\" from $CACHE/study/vehicles.md; the roll angles and lift-off figures quoted in the prose")
 fi
 if wanted manoeuvres; then
     cp "$LOG/manoeuvres.out" "$CACHE/manoeuvres.txt"

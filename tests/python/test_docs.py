@@ -73,14 +73,14 @@ def test_slow_regions_read_what_the_regeneration_script_saves():
     assert {doc for doc, _, _ in slow} == {"docs/validation.md", "docs/manoeuvres.md"}
     for doc, cmd, options in slow:
         prog, what, *name = cmd.split()[1:]
-        assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table"), (doc, cmd)
+        assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table", "study-summary"), (doc, cmd)
         # the script writes each saved output into $CACHE (out/figures/): the study its folder
         name = name[0] if what == "cached" else "study"
         assert f'"$CACHE/{name}"' in script, (doc, name)
     # every other printed region of the docs runs in the check, and none reads a saved output
     for doc in readme_figures.DOCUMENTS:
         for cmd, options in readme_figures.regions((ROOT / doc).read_text()):
-            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"])
+            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"], ["study-summary"])
             assert ("slow" in options) == reads_saved, (doc, cmd)
 
 
@@ -132,6 +132,15 @@ def test_the_study_table_is_the_studys_csv_in_si_units(tmp_path, monkeypatch):
     out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-table"])
     assert out.splitlines()[2] == ("| 40kmh-75mm-45deg | steering wheel held | completed | 0.1533 | 0.085 | +80 % "
                                    "| 0.0397 | 0.026 | +53 % | 1.088 | 1.1 | -1 % | 13.4 | 2315 | 0.529 |")
+    # the summary lines of the study's table.md, as the table below it
+    (tmp_path / "study" / "table.md").write_text(
+        "| a table |\n\n- steering wheel held: over 24 figures, median error 50 %, worst +101 % (peak yaw rate, "
+        "40kmh-57mm-90deg); 6 within 15 %, 7 within 30 %, 23 within a factor of 2; 20 of 20 of the paper's "
+        "trends hold.\n")
+    out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-summary"])
+    assert out.splitlines()[2] == ("| steering wheel held | 50 % | +101 % (peak yaw rate, 40 km/h, 57 mm, 90 deg) "
+                                   "| 6 | 7 | 23 | 20 of 20 |")
+    assert "(24 figures)" in out.splitlines()[0]
 
 
 def test_a_stale_figure_is_caught():
