@@ -26,7 +26,7 @@ table of inputs and outputs (both from the built FMU); ``cached FILE``
 prints a saved output (``out/figures/``) or says which run makes it;
 ``study-table`` and ``study-summary`` print docs/validation.md's table of
 the study and of its summary lines from the study's saved ``table.csv`` and
-``table.md``.
+``table.md``, ``study-road`` docs/model.md's table of the road case.
 After a change of the physics run ``scripts/regenerate_figures.sh`` (every
 figure, docs/architecture.md says what each step regenerates); after a
 change of the variable table or of an example, ``--write``.
@@ -253,28 +253,50 @@ def _start(v) -> str:
 
 # --- docs/validation.md's table, from the study's table.csv -------------------
 
-def study_table(name: str = "study/table.csv") -> None:
-    """docs/validation.md's table of the study (python -m study), in SI units
-    (rad/s, rad, m, N), from the table.csv scripts/regenerate_figures.sh
-    saved in out/figures/ (the study's own table.md is in display units)."""
+def _saved_rows(name: str) -> list[dict]:
+    """The rows of a table.csv of the study that scripts/regenerate_figures.sh
+    saved in out/figures/ ($FIGURES_CACHE)."""
     import csv
     import io
-
-    from study.simulate import CONDITIONS
 
     path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
     if not path.is_file():
         print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
               f"python -m study", file=sys.stderr)
         sys.exit(1)
-    rows = list(csv.DictReader(io.StringIO(path.read_text())))
+    return list(csv.DictReader(io.StringIO(path.read_text())))
+
+
+def _num(text: str) -> float:
+    return float(text) if text not in ("", "nan") else math.nan
+
+
+def study_road(name: str = "road/table.csv") -> None:
+    """docs/model.md's table of the paper's case 2 on a flat and on a class C
+    road (section "Ground"), from the study's saved table.csv, in the
+    study's display units."""
+    print("| case (the scenario's title), steering wheel held | peak yaw rate, deg/s | peak yaw angle, deg "
+          "| peak lateral displacement, m | peak roll, deg | lift-off, s |")
+    print("|---|---|---|---|---|---|")
+    for r in _saved_rows(name):
+        v = [_num(r[k]) for k in ("peak_abs_yaw_rate [deg/s]", "peak_abs_yaw_angle [deg]",
+                                  "peak_abs_lateral_displacement [m]", "peak_abs_roll_angle [deg]",
+                                  "lift_off_duration [s]")]
+        print(f"| {r['title']} | {v[0]:.3f} | {v[1]:.3f} | {v[2]:.3f} | {v[3]:.1f} | {v[4]:.3f} |")
+
+
+def study_table(name: str = "study/table.csv") -> None:
+    """docs/validation.md's table of the study (python -m study), in SI units
+    (rad/s, rad, m, N), from the table.csv scripts/regenerate_figures.sh
+    saved in out/figures/ (the study's own table.md is in display units)."""
+    from study.simulate import CONDITIONS
+
+    rows = _saved_rows(name)
     print("| case | steering | outcome | peak yaw rate rad/s | paper | diff | peak yaw angle rad | paper | diff "
           "| peak lateral displacement m | paper | diff | peak roll deg | min normal load N | lift-off s |")
     print("|" + "---|" * 15)
 
-    def num(text):
-        return float(text) if text not in ("", "nan") else math.nan
-
+    num = _num
     for r in rows:
         outcome = r["outcome"] if r["outcome"] == "completed" else \
             f"**{r['outcome'].replace('_', ' ')}** at {num(r['outcome_time [s]']):.3f} s"
@@ -370,11 +392,12 @@ def main(argv=None) -> int:
     g.add_argument("--figure", action="store_true", help="draw docs/figures/readme_overview.png")
     ap.add_argument("--slow", action="store_true",
                     help="with --check or --write: also the regions marked slow (from out/figures/)")
-    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table", "study-summary"), help="print one generated part")
+    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table", "study-summary",
+                                                  "study-road"), help="print one generated part")
     ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table, study-summary")
+        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table, study-summary, study-road")
     if (a.what == "cached") != (a.file is not None):
         ap.error("cached takes one FILE, and only cached does")
     if a.slow and not (a.check or a.write):
@@ -387,6 +410,9 @@ def main(argv=None) -> int:
         return 0
     if a.what == "study-summary":
         study_summary()
+        return 0
+    if a.what == "study-road":
+        study_road()
         return 0
     if a.what == "headline":
         headline()

@@ -13,7 +13,8 @@
 #   manoeuvres  python -m study manoeuvres --out /tmp/man --dpi 70: what it prints to
 #               out/figures/manoeuvres.txt, its PNGs into docs/figures/manoeuvres/
 #   drivers     python -m study driver-sensitivity: what it prints to
-#               out/figures/driver-sensitivity.txt
+#               out/figures/driver-sensitivity.txt; the paper's case 2 on a class C road
+#               (python -m study --scenario ...): its table.csv in out/figures/road/
 #   pictures    the README's figure, docs/figures/tyre_load.png and the engineering
 #               tyre's three figures (cheap)
 #   calibrate   benchmarks/calibrate_paper.py (two Dask workers): the shipped fit files
@@ -126,6 +127,9 @@ if wanted drivers; then
     step "driver sensitivity (beside the pictures)"
     run driver-sensitivity 0 "$PY" -m study driver-sensitivity &
     pids+=($!)
+    rm -rf "$CACHE/road"
+    run road 0,1 "$PY" -m study --vehicle paper --cases 2 --steering held --no-series --dpi 70 \
+        --scenario study/scenarios/road/40kmh-75mm-90deg-class-C-road.toml --out "$CACHE/road"
 fi
 if wanted pictures; then
     wanted drivers || step "pictures"
@@ -137,6 +141,7 @@ fi
 for p in "${pids[@]}"; do wait "$p"; done
 if wanted drivers; then
     cp "$LOG/driver-sensitivity.out" "$CACHE/driver-sensitivity.txt"
+    hand+=("docs/model.md, \"Ground\": what the road does to the peaks, below the road table (from $CACHE/road/table.csv)")
     hand+=("docs/validation.md, \"Is it the driver's parameters?\": the chosen pair and its held-out median (the last line of $CACHE/driver-sensitivity.txt) and the ranges quoted in the list below the table")
 fi
 

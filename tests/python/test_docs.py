@@ -70,17 +70,18 @@ def _slow_regions():
 def test_slow_regions_read_what_the_regeneration_script_saves():
     script = (ROOT / "scripts" / "regenerate_figures.sh").read_text()
     slow = _slow_regions()
-    assert {doc for doc, _, _ in slow} == {"docs/validation.md", "docs/manoeuvres.md"}
+    assert {doc for doc, _, _ in slow} == {"docs/validation.md", "docs/manoeuvres.md", "docs/model.md"}
     for doc, cmd, options in slow:
         prog, what, *name = cmd.split()[1:]
-        assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table", "study-summary"), (doc, cmd)
+        assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table", "study-summary",
+                                                                       "study-road"), (doc, cmd)
         # the script writes each saved output into $CACHE (out/figures/): the study its folder
-        name = name[0] if what == "cached" else "study"
+        name = name[0] if what == "cached" else "road" if what == "study-road" else "study"
         assert f'"$CACHE/{name}"' in script, (doc, name)
     # every other printed region of the docs runs in the check, and none reads a saved output
     for doc in readme_figures.DOCUMENTS:
         for cmd, options in readme_figures.regions((ROOT / doc).read_text()):
-            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"], ["study-summary"])
+            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"], ["study-summary"], ["study-road"])
             assert ("slow" in options) == reads_saved, (doc, cmd)
 
 
