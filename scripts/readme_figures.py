@@ -50,7 +50,7 @@ sys.path.insert(0, str(ROOT))
 
 #: the documents whose examples and printed regions are generated
 DOCUMENTS = ("README.md", "examples/control/README.md", "docs/control.md", "docs/model.md",
-             "docs/validation.md", "docs/manoeuvres.md", "docs/steering.md", "docs/performance.md")
+             "docs/validation.md", "docs/manoeuvres.md", "docs/hardening.md")
 #: where scripts/regenerate_figures.sh saves what the expensive runs print
 CACHE = ROOT / "out" / "figures"
 FIGURE = ROOT / "docs" / "figures" / "readme_overview.png"
