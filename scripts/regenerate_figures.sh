@@ -5,7 +5,7 @@
 #
 #   scripts/regenerate_figures.sh [--skip STEP,...] [--only STEP,...]
 #
-# STEP is one of: build study manoeuvres drivers pictures calibrate bench write
+# STEP is one of: build study manoeuvres drivers pictures printouts calibrate bench write
 #   build       the release examples and the FMU of this commit
 #   study       python -m study --dpi 70 (both vehicles, both steering conditions):
 #               its PNGs into docs/figures/, its table.csv and table.md (validation.md's
@@ -17,6 +17,9 @@
 #               (python -m study --scenario ...): its table.csv in out/figures/road/
 #   pictures    the README's figure, docs/figures/tyre_load.png and the engineering
 #               tyre's three figures (cheap)
+#   printouts   the figures tests print with --nocapture that the prose quotes
+#               (tests/paper_accuracy.rs, tests/conformance_state_memory.rs): saved in
+#               out/figures/ to compare by hand
 #   calibrate   benchmarks/calibrate_paper.py (two Dask workers): the shipped fit files
 #               study/parameters/paper-fit-40kmh-*.toml and docs/figures/calibration_*.png
 #   bench       benchmarks/run --write-readme: docs/performance.md's tables, the
@@ -34,7 +37,7 @@ ROOT=$PWD
 PY=${PYTHON:-$ROOT/.venv/bin/python}
 CACHE=$ROOT/out/figures
 MAN_OUT=/tmp/man                 # the folder docs/manoeuvres.md's printed command names
-STEPS=(build study manoeuvres drivers pictures calibrate bench write)
+STEPS=(build study manoeuvres drivers pictures printouts calibrate bench write)
 
 usage() { sed -n '5,7p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 skip=() only=()
@@ -137,6 +140,14 @@ if wanted pictures; then
     run tyre-load-csv 0 cargo run --quiet --release --example tyre_load -- --csv
     run tyre-load-plot 0 "$PY" scripts/plot_tyre_load.py "$LOG/tyre-load-csv.out" docs/figures/tyre_load.png
     run engineering-tyre 0 "$PY" scripts/engineering_tyre.py --plots docs/figures
+fi
+if wanted printouts; then
+    wanted drivers || wanted pictures || step "printouts"
+    for t in paper_accuracy conformance_state_memory; do
+        run "$t" 0 cargo test --release --test "$t" -- --nocapture --test-threads 1
+        cat "$LOG/$t.out" "$LOG/$t.err" >"$CACHE/$t.txt"
+    done
+    hand+=("the figures quoted from the tests' printouts in $CACHE/paper_accuracy.txt (docs/model.md section 10: fast path against the reference, the steering substep options; docs/steering.md: the shared Jacobian, 'cargo test --release --test paper_accuracy shared') and $CACHE/conformance_state_memory.txt (docs/hardening.md: the state's size in bytes)")
 fi
 for p in "${pids[@]}"; do wait "$p"; done
 if wanted drivers; then
