@@ -4,6 +4,7 @@ it, with the fit's residual.
 
     .venv/bin/python scripts/engineering_tyre.py            # prints sources, fit, residuals
     .venv/bin/python scripts/engineering_tyre.py --plots docs/figures
+    .venv/bin/python scripts/engineering_tyre.py --markdown      # the residual table of docs/model.md
 
 The model's tyre is the 1987 coefficient set (SAE 870421) carried to another
 tyre by Pacejka's similarity method: the force at load Fz is lambda times the
@@ -458,10 +459,30 @@ def plots(out_dir: Path, tyre):
     print(f"\nwrote {out_dir}/tyre_lateral_force.png, tyre_cornering_stiffness.png, tyre_relaxation_step.png")
 
 
+def residual_markdown():
+    """The fit's residual against TMeasy as docs/model.md's table ("The fit")."""
+    _, rows, _ = fit()
+    print("| load kN | K_y kN/rad model / TMeasy | peak mu_y model / TMeasy | K_x kN model / TMeasy "
+          "| peak mu_x model / TMeasy |")
+    print("|---|---|---|---|---|")
+    for r in rows:
+        cells = []
+        for k, digits, scale in (("ky", 1, 1e-3), ("muy", 3, 1.0), ("kx", 0, 1e-3), ("mux", 3, 1.0)):
+            m, d = r[k]
+            cells.append(f"{m * scale:.{digits}f} / {d * scale:.{digits}f} ({100 * (m / d - 1):+.1f} %)")
+        print(f"| {r['fz'] / 1e3:.2f} | " + " | ".join(cells) + " |")
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--plots", metavar="DIR", help="write the tyre figures into DIR")
+    ap.add_argument("--markdown", action="store_true", help="print only the residual table of docs/model.md")
     args = ap.parse_args(argv)
+    if args.markdown:
+        if args.plots:
+            ap.error("--markdown prints the table only: no --plots with it")
+        residual_markdown()
+        return 0
     tyre, *_ = report()
     if args.plots:
         plots(Path(args.plots), tyre)
