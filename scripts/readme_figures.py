@@ -26,7 +26,9 @@ table of inputs and outputs (both from the built FMU); ``cached FILE``
 prints a saved output (``out/figures/``) or says which run makes it;
 ``study-table`` and ``study-summary`` print docs/validation.md's table of
 the study and of its summary lines from the study's saved ``table.csv`` and
-``table.md``, ``study-road`` docs/model.md's table of the road case.
+``table.md``, ``study-vehicles`` its table of each vehicle against the
+paper (from the saved ``vehicles.md``), ``study-road`` docs/model.md's
+table of the road case.
 After a change of the physics run ``scripts/regenerate_figures.sh`` (every
 figure, docs/architecture.md says what each step regenerates); after a
 change of the variable table or of an example, ``--write``.
@@ -271,6 +273,34 @@ def _num(text: str) -> float:
     return float(text) if text not in ("", "nan") else math.nan
 
 
+#: (saved vehicles.md, the label of its rows: None for the vehicle's own name)
+VEHICLE_SUMMARIES = (("study/vehicles.md", None), ("study-no-relaxation/vehicles.md", "engineering without relaxation"))
+
+
+def study_vehicles() -> None:
+    """docs/validation.md's table of each vehicle against the paper, from the
+    vehicles.md of the study and of the engineering vehicle's run without
+    relaxation that scripts/regenerate_figures.sh saved in out/figures/."""
+    print("| vehicle | steering | median error | worst | within 15 % | within 30 % | paper's trends that hold |")
+    print("|---|---|---|---|---|---|---|")
+    for name, label in VEHICLE_SUMMARIES:
+        path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+        if not path.is_file():
+            print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
+                  f"python -m study", file=sys.stderr)
+            sys.exit(1)
+        vehicle = None
+        for line in path.read_text().splitlines():
+            if line.startswith("## "):
+                vehicle = line[3:].split(" (")[0]
+            elif (m := SUMMARY_LINE.match(line)) and vehicle is not None:
+                c = CASE_NAME.match(m["case"])
+                case = f"{c['speed']} km/h {c['round']} mm {c['bearing']} deg" if c else m["case"]
+                steering = "held" if m["cond"] == "steering wheel held" else m["cond"]
+                print(f"| {label or vehicle} | {steering} | {m['median']} | {m['worst']} ({m['what']}, {case}) "
+                      f"| {m['w15']} of {m['n']} | {m['w30']} of {m['n']} | {m['trends'] or '-'} |")
+
+
 def study_road(name: str = "road/table.csv") -> None:
     """docs/model.md's table of the paper's case 2 on a flat and on a class C
     road (section "Ground"), from the study's saved table.csv, in the
@@ -393,11 +423,11 @@ def main(argv=None) -> int:
     ap.add_argument("--slow", action="store_true",
                     help="with --check or --write: also the regions marked slow (from out/figures/)")
     ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table", "study-summary",
-                                                  "study-road"), help="print one generated part")
+                                                  "study-road", "study-vehicles"), help="print one generated part")
     ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table, study-summary, study-road")
+        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table, study-summary, study-road, study-vehicles")
     if (a.what == "cached") != (a.file is not None):
         ap.error("cached takes one FILE, and only cached does")
     if a.slow and not (a.check or a.write):
@@ -413,6 +443,9 @@ def main(argv=None) -> int:
         return 0
     if a.what == "study-road":
         study_road()
+        return 0
+    if a.what == "study-vehicles":
+        study_vehicles()
         return 0
     if a.what == "headline":
         headline()

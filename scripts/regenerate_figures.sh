@@ -8,8 +8,9 @@
 # STEP is one of: build study manoeuvres drivers pictures printouts calibrate bench write
 #   build       the release examples and the FMU of this commit
 #   study       python -m study --dpi 70 (both vehicles, both steering conditions):
-#               its PNGs into docs/figures/, its table.csv and table.md (validation.md's
-#               two tables of the study) in out/figures/study/
+#               its PNGs into docs/figures/, its table.csv, table.md and vehicles.md
+#               (validation.md's three tables of the study) in out/figures/study/; then
+#               the engineering vehicle without relaxation (the last row of the third)
 #   manoeuvres  python -m study manoeuvres --out /tmp/man --dpi 70: what it prints to
 #               out/figures/manoeuvres.txt, its PNGs into docs/figures/manoeuvres/
 #   drivers     python -m study driver-sensitivity: what it prints to
@@ -102,9 +103,15 @@ fi
 pids=()
 if wanted study; then
     step "study (beside the manoeuvres)"
-    rm -rf "$CACHE/study"
+    rm -rf "$CACHE/study" "$CACHE/study-no-relaxation"
+    printf '%s\n' 'name = "engineering-without-relaxation"' \
+        'description = "the engineering vehicle without tyre relaxation (docs/validation.md, each vehicle against the paper)"' \
+        '[start_values]' '"tyre.lateral_relaxation_length" = 0.0' '"tyre.longitudinal_relaxation_length" = 0.0' \
+        >"$CACHE/no-relaxation.toml"
     # exit 1: a case ended early (rolled over); its figures are still written
-    run study 0,1 "$PY" -m study --dpi 70 --out "$CACHE/study" &
+    { run study 0,1 "$PY" -m study --dpi 70 --out "$CACHE/study"
+      run study-no-relaxation 0,1 "$PY" -m study --vehicle engineering --parameters "$CACHE/no-relaxation.toml" \
+          --steering held --no-series --dpi 70 --out "$CACHE/study-no-relaxation"; } &
     pids+=($!)
 fi
 if wanted manoeuvres; then
@@ -117,7 +124,7 @@ fi
 for p in "${pids[@]}"; do wait "$p"; done
 if wanted study; then
     copy_shown "$CACHE/study" docs/figures
-    hand+=("docs/validation.md: the per-quantity ratios below the summary-lines table (from $CACHE/study/table.csv); \"Each vehicle against the paper\" from $CACHE/study/vehicles.md; the roll angles and lift-off figures quoted in the prose")
+    hand+=("docs/validation.md: the per-quantity ratios below the summary-lines table (from $CACHE/study/table.csv); the roll angles and lift-off figures quoted in the prose")
 fi
 if wanted manoeuvres; then
     cp "$LOG/manoeuvres.out" "$CACHE/manoeuvres.txt"

@@ -74,14 +74,17 @@ def test_slow_regions_read_what_the_regeneration_script_saves():
     for doc, cmd, options in slow:
         prog, what, *name = cmd.split()[1:]
         assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table", "study-summary",
-                                                                       "study-road"), (doc, cmd)
+                                                                       "study-road", "study-vehicles"), (doc, cmd)
         # the script writes each saved output into $CACHE (out/figures/): the study its folder
-        name = name[0] if what == "cached" else "road" if what == "study-road" else "study"
-        assert f'"$CACHE/{name}"' in script, (doc, name)
+        names = [name[0]] if what == "cached" else ["road"] if what == "study-road" else \
+            ["study", "study-no-relaxation"] if what == "study-vehicles" else ["study"]
+        for name in names:
+            assert f'"$CACHE/{name}"' in script, (doc, name)
     # every other printed region of the docs runs in the check, and none reads a saved output
     for doc in readme_figures.DOCUMENTS:
         for cmd, options in readme_figures.regions((ROOT / doc).read_text()):
-            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"], ["study-summary"], ["study-road"])
+            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"], ["study-summary"], ["study-road"],
+                                               ["study-vehicles"])
             assert ("slow" in options) == reads_saved, (doc, cmd)
 
 
@@ -142,6 +145,15 @@ def test_the_study_table_is_the_studys_csv_in_si_units(tmp_path, monkeypatch):
     assert out.splitlines()[2] == ("| steering wheel held | 50 % | +101 % (peak yaw rate, 40 km/h, 57 mm, 90 deg) "
                                    "| 6 | 7 | 23 | 20 of 20 |")
     assert "(24 figures)" in out.splitlines()[0]
+    # each vehicle's summary lines (vehicles.md), and the run without relaxation as its own row
+    line = ("- steering wheel held: over 24 figures, median error 27 %, worst +87 % (peak yaw rate, 40kmh-57mm-90deg); "
+            "4 within 15 %, 13 within 30 %, 21 within a factor of 2; 18 of 20 of the paper's trends hold.\n")
+    (tmp_path / "study" / "vehicles.md").write_text("# title\n\n## paper (tables and figures in `./`)\n\n" + line)
+    (tmp_path / "study-no-relaxation").mkdir()
+    (tmp_path / "study-no-relaxation" / "vehicles.md").write_text("## engineering (tables in `./`)\n\n" + line)
+    out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-vehicles"]).splitlines()
+    assert out[2:] == [f"| {v} | held | 27 % | +87 % (peak yaw rate, 40 km/h 57 mm 90 deg) | 4 of 24 | 13 of 24 "
+                       f"| 18 of 20 |" for v in ("paper", "engineering without relaxation")]
 
 
 def test_a_stale_figure_is_caught():
