@@ -63,22 +63,27 @@ fn main() -> ExitCode {
         (25_000.0, ""),
         (2.0 * statics[0], " (2x front static)"),
     ];
+    // one row in the printed units: load kN, C_alpha kN/rad, C_alpha / Fz per deg, peak F_y kN,
+    // mu_y, peak F_x kN, the published set's C_alpha kN/rad and peak F_y kN
+    let shown = |fz: f64| {
+        let (k, dy, dx, k87, dy87) = row(fz);
+        [
+            fz * 1e-3,
+            k * 1e-3,
+            (k / fz).to_radians(),
+            dy * 1e-3,
+            dy / fz,
+            dx * 1e-3,
+            k87 * 1e-3,
+            dy87 * 1e-3,
+        ]
+    };
     if markdown {
         println!("| load kN | C_alpha kN/rad | C_alpha / Fz per deg | peak F_y kN (mu_y) | peak F_x kN | 1987 set as published: C_alpha kN/rad, peak F_y kN |");
         println!("|---|---|---|---|---|---|");
         for (fz, label) in loads {
-            let (k, dy, dx, k87, dy87) = row(fz);
-            println!(
-                "| {:.2}{label} | {:.1} | {:.3} | {:.2} ({:.2}) | {:.2} | {:.1}, {:.2} |",
-                fz * 1e-3,
-                k * 1e-3,
-                (k / fz).to_radians(),
-                dy * 1e-3,
-                dy / fz,
-                dx * 1e-3,
-                k87 * 1e-3,
-                dy87 * 1e-3
-            );
+            let [l, k, kf, dy, mu, dx, k87, dy87] = shown(fz);
+            println!("| {l:.2}{label} | {k:.1} | {kf:.3} | {dy:.2} ({mu:.2}) | {dx:.2} | {k87:.1}, {dy87:.2} |");
         }
         return ExitCode::SUCCESS;
     }
@@ -91,18 +96,8 @@ fn main() -> ExitCode {
     );
     println!("load kN | C_alpha kN/rad | C_alpha/Fz 1/deg | peak Fy kN | mu_y | peak Fx kN | 1987 set as published: C_alpha kN/rad, peak Fy kN");
     for (fz, _) in loads {
-        let (k, dy, dx, k87, dy87) = row(fz);
-        println!(
-            "{:7.2} | {:14.1} | {:16.3} | {:10.2} | {:4.2} | {:10.2} | {:.1}, {:.2}",
-            fz * 1e-3,
-            k * 1e-3,
-            (k / fz).to_radians(),
-            dy * 1e-3,
-            dy / fz,
-            dx * 1e-3,
-            k87 * 1e-3,
-            dy87 * 1e-3
-        );
+        let [l, k, kf, dy, mu, dx, k87, dy87] = shown(fz);
+        println!("{l:7.2} | {k:14.1} | {kf:16.3} | {dy:10.2} | {mu:4.2} | {dx:10.2} | {k87:.1}, {dy87:.2}");
     }
     ExitCode::SUCCESS
 }

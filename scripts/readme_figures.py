@@ -422,12 +422,13 @@ def main(argv=None) -> int:
     g.add_argument("--figure", action="store_true", help="draw docs/figures/readme_overview.png")
     ap.add_argument("--slow", action="store_true",
                     help="with --check or --write: also the regions marked slow (from out/figures/)")
-    ap.add_argument("what", nargs="?", choices=("headline", "io-table", "cached", "study-table", "study-summary",
-                                                  "study-road", "study-vehicles"), help="print one generated part")
+    printers = {"headline": headline, "io-table": io_table, "cached": None, "study-table": study_table,
+                "study-summary": study_summary, "study-road": study_road, "study-vehicles": study_vehicles}
+    ap.add_argument("what", nargs="?", choices=tuple(printers), help="print one generated part")
     ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table, cached FILE, study-table, study-summary, study-road, study-vehicles")
+        ap.error(f"expected one of --check, --write, --figure, {', '.join(printers)} (cached FILE)")
     if (a.what == "cached") != (a.file is not None):
         ap.error("cached takes one FILE, and only cached does")
     if a.slow and not (a.check or a.write):
@@ -435,23 +436,8 @@ def main(argv=None) -> int:
     if a.what == "cached":
         cached(a.file)
         return 0
-    if a.what == "study-table":
-        study_table()
-        return 0
-    if a.what == "study-summary":
-        study_summary()
-        return 0
-    if a.what == "study-road":
-        study_road()
-        return 0
-    if a.what == "study-vehicles":
-        study_vehicles()
-        return 0
-    if a.what == "headline":
-        headline()
-        return 0
-    if a.what == "io-table":
-        io_table()
+    if a.what is not None:
+        printers[a.what]()
         return 0
     if a.figure:
         figure()
