@@ -11,14 +11,27 @@ Two kinds of generated text live in the Markdown files of DOCUMENTS:
   repository root; a leading ``python`` is this interpreter). Options follow
   the command, each after `` ; ``: ``lines "FIRST" .. "LAST"`` keeps only the
   printed lines from the first starting with FIRST to the next starting with
-  LAST; ``fenced`` puts them in a ``text`` code block.
+  LAST; ``fenced`` puts them in a ``text`` code block; ``slow`` marks a
+  region whose figures come from an expensive run (the study, the
+  manoeuvres, the calibration, the benchmarks): its command is
+  ``python scripts/readme_figures.py cached FILE`` and prints the output that
+  ``scripts/regenerate_figures.sh`` saved from that run, so only ``--slow``
+  (which the script passes) regenerates or checks it.
 
 ``--check`` runs everything and fails (exit 1, with a diff) where a document
 differs from what its command prints; ``--write`` rewrites the documents;
 ``--figure`` draws ``docs/figures/readme_overview.png`` (the README's figure).
 ``headline`` and ``io-table`` print the README's headline result and its
-table of inputs and outputs (both from the built FMU).
-Rerun ``--write`` after a change of the physics or of the variable table.
+table of inputs and outputs (both from the built FMU); ``cached FILE``
+prints a saved output (``out/figures/``) or says which run makes it;
+``study-table`` and ``study-summary`` print docs/validation.md's table of
+the study and of its summary lines from the study's saved ``table.csv`` and
+``table.md``, ``study-vehicles`` its table of each vehicle against the
+paper (from the saved ``vehicles.md``), ``study-road`` docs/model.md's
+table of the road case.
+After a change of the physics run ``scripts/regenerate_figures.sh`` (every
+figure, docs/architecture.md says what each step regenerates); after a
+change of the variable table or of an example, ``--write``.
 """
 
 from __future__ import annotations
@@ -38,7 +51,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 #: the documents whose examples and printed regions are generated
-DOCUMENTS = ("README.md", "examples/control/README.md", "docs/control.md")
+DOCUMENTS = ("README.md", "examples/control/README.md", "docs/control.md", "docs/model.md",
+             "docs/validation.md", "docs/manoeuvres.md", "docs/hardening.md")
+#: where scripts/regenerate_figures.sh saves what the expensive runs print
+CACHE = ROOT / "out" / "figures"
 FIGURE = ROOT / "docs" / "figures" / "readme_overview.png"
 
 _LINES = r"(?:(?!```).*\n)*?"      # whole lines, none a fence
@@ -89,8 +105,10 @@ def run_printed(cmd: str, first: str | None, last: str | None) -> str:
     return "".join(lines[i:j + 1])
 
 
-def regenerate(text: str) -> str:
-    """TEXT with every example's output and every printed region as printed now."""
+def regenerate(text: str, slow: bool = False) -> str:
+    """TEXT with every example's output and every printed region as printed
+    now; the regions marked ``slow`` only with SLOW (they read the saved
+    output of an expensive run), else as they stand."""
     def example(m):
         out = run_example(m["code"])
         return m[0][:m.start("out") - m.start()] + out + "```\n"
@@ -99,17 +117,37 @@ def regenerate(text: str) -> str:
     def printed(m):
         cmd, *options = m["directive"].split(" ; ")
         first = last = None
-        fenced = False
+        fenced = is_slow = False
         for o in options:
             if o == "fenced":
                 fenced = True
+            elif o == "slow":
+                is_slow = True
             elif (lm := LINES.match(o)):
                 first, last = lm["first"], lm["last"]
             else:
                 raise CommandFailed(f"printed-by: unknown option {o!r} in {m['directive']!r}")
+        if is_slow and not slow:
+            return m[0]
         out = run_printed(cmd, first, last)
         return m["head"] + ("```text\n" + out + "```\n" if fenced else out) + m["tail"]
     return PRINTED.sub(printed, text)
+
+
+def regions(text: str) -> list[tuple[str, list[str]]]:
+    """(command, options) of every printed region of TEXT."""
+    return [(d.split(" ; ")[0], d.split(" ; ")[1:]) for d in (m["directive"] for m in PRINTED.finditer(text))]
+
+
+def cached(name: str) -> None:
+    """Print out/figures/NAME ($FIGURES_CACHE/NAME), the saved output of an
+    expensive run."""
+    path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+    if not path.is_file():
+        print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh "
+              f"saves it from the run that prints it", file=sys.stderr)
+        sys.exit(1)
+    sys.stdout.write(path.read_text())
 
 
 def examples(text: str) -> dict[str, tuple[str, str]]:
@@ -215,6 +253,131 @@ def _start(v) -> str:
     return f"{v.start * v.display_factor + v.display_offset:g} {v.display_unit}"
 
 
+# --- docs/validation.md's table, from the study's table.csv -------------------
+
+def _saved_rows(name: str) -> list[dict]:
+    """The rows of a table.csv of the study that scripts/regenerate_figures.sh
+    saved in out/figures/ ($FIGURES_CACHE)."""
+    import csv
+    import io
+
+    path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+    if not path.is_file():
+        print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
+              f"python -m study", file=sys.stderr)
+        sys.exit(1)
+    return list(csv.DictReader(io.StringIO(path.read_text())))
+
+
+def _num(text: str) -> float:
+    return float(text) if text not in ("", "nan") else math.nan
+
+
+#: (saved vehicles.md, the label of its rows: None for the vehicle's own name)
+VEHICLE_SUMMARIES = (("study/vehicles.md", None), ("study-no-relaxation/vehicles.md", "engineering without relaxation"))
+
+
+def study_vehicles() -> None:
+    """docs/validation.md's table of each vehicle against the paper, from the
+    vehicles.md of the study and of the engineering vehicle's run without
+    relaxation that scripts/regenerate_figures.sh saved in out/figures/."""
+    print("| vehicle | steering | median error | worst | within 15 % | within 30 % | paper's trends that hold |")
+    print("|---|---|---|---|---|---|---|")
+    for name, label in VEHICLE_SUMMARIES:
+        path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+        if not path.is_file():
+            print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
+                  f"python -m study", file=sys.stderr)
+            sys.exit(1)
+        vehicle = None
+        for line in path.read_text().splitlines():
+            if line.startswith("## "):
+                vehicle = line[3:].split(" (")[0]
+            elif (m := SUMMARY_LINE.match(line)) and vehicle is not None:
+                c = CASE_NAME.match(m["case"])
+                case = f"{c['speed']} km/h {c['round']} mm {c['bearing']} deg" if c else m["case"]
+                steering = "held" if m["cond"] == "steering wheel held" else m["cond"]
+                print(f"| {label or vehicle} | {steering} | {m['median']} | {m['worst']} ({m['what']}, {case}) "
+                      f"| {m['w15']} of {m['n']} | {m['w30']} of {m['n']} | {m['trends'] or '-'} |")
+
+
+def study_road(name: str = "road/table.csv") -> None:
+    """docs/model.md's table of the paper's case 2 on a flat and on a class C
+    road (section "Ground"), from the study's saved table.csv, in the
+    study's display units."""
+    print("| case (the scenario's title), steering wheel held | peak yaw rate, deg/s | peak yaw angle, deg "
+          "| peak lateral displacement, m | peak roll, deg | lift-off, s |")
+    print("|---|---|---|---|---|---|")
+    for r in _saved_rows(name):
+        v = [_num(r[k]) for k in ("peak_abs_yaw_rate [deg/s]", "peak_abs_yaw_angle [deg]",
+                                  "peak_abs_lateral_displacement [m]", "peak_abs_roll_angle [deg]",
+                                  "lift_off_duration [s]")]
+        print(f"| {r['title']} | {v[0]:.3f} | {v[1]:.3f} | {v[2]:.3f} | {v[3]:.1f} | {v[4]:.3f} |")
+
+
+def study_table(name: str = "study/table.csv") -> None:
+    """docs/validation.md's table of the study (python -m study), in SI units
+    (rad/s, rad, m, N), from the table.csv scripts/regenerate_figures.sh
+    saved in out/figures/ (the study's own table.md is in display units)."""
+    from study.simulate import CONDITIONS
+
+    rows = _saved_rows(name)
+    print("| case | steering | outcome | peak yaw rate rad/s | paper | diff | peak yaw angle rad | paper | diff "
+          "| peak lateral displacement m | paper | diff | peak roll deg | min normal load N | lift-off s |")
+    print("|" + "---|" * 15)
+
+    num = _num
+    for r in rows:
+        outcome = r["outcome"] if r["outcome"] == "completed" else \
+            f"**{r['outcome'].replace('_', ' ')}** at {num(r['outcome_time [s]']):.3f} s"
+        cells = [r["case"], CONDITIONS.get(r["steering"], r["steering"]), outcome]
+        for key, to_si, digits in (("peak_abs_yaw_rate [deg/s]", math.radians, 4),
+                                   ("peak_abs_yaw_angle [deg]", math.radians, 4),
+                                   ("peak_abs_lateral_displacement [m]", float, 3)):
+            stem = key.split(" ")[0]
+            v, paper = num(r[key]), num(r[f"paper_{key}"])
+            diff = num(r[f"rel_diff_{stem} [1]"])
+            cells += ["—" if math.isnan(v) else f"{to_si(v):.{digits}f}",
+                      "—" if math.isnan(paper) else f"{to_si(paper):.3g}",
+                      "—" if math.isnan(diff) else f"{100 * diff:+.0f} %"]
+        roll, load, lift = (num(r[k]) for k in ("peak_abs_roll_angle [deg]", "min_normal_load [kN]",
+                                                 "lift_off_duration [s]"))
+        cells += ["—" if math.isnan(roll) else f"{roll:.1f}", "—" if math.isnan(load) else f"{1e3 * load:.0f}",
+                  "—" if math.isnan(lift) else f"{lift:.3f}"]
+        print("| " + " | ".join(cells) + " |")
+
+
+SUMMARY_LINE = re.compile(
+    r"^- (?P<cond>[^:]+): over (?P<n>\d+) figures, median error (?P<median>\d+ %), worst (?P<worst>[+-]\d+ %) "
+    r"\((?P<what>[^,]+), (?P<case>[^)]+)\); (?P<w15>\d+) within 15 %, (?P<w30>\d+) within 30 %, "
+    r"(?P<w2>\d+) within a factor of 2(?:; (?P<trends>\d+ of \d+) of the paper's trends hold)?")
+CASE_NAME = re.compile(r"^(?P<speed>\d+)kmh-(?P<round>\d+)mm-(?P<bearing>\d+)deg$")
+
+
+def study_summary(name: str = "study/table.md") -> None:
+    """docs/validation.md's table of the study's summary lines (one per
+    steering condition), from the table.md scripts/regenerate_figures.sh
+    saved in out/figures/."""
+    path = Path(os.environ.get("FIGURES_CACHE", CACHE)) / name
+    if not path.is_file():
+        print(f"readme_figures: {path} is missing: scripts/regenerate_figures.sh saves it from "
+              f"python -m study", file=sys.stderr)
+        sys.exit(1)
+    lines = [m for line in path.read_text().splitlines() if (m := SUMMARY_LINE.match(line))]
+    if not lines:
+        print(f"readme_figures: {path} has no summary line", file=sys.stderr)
+        sys.exit(1)
+    figures = {m["n"] for m in lines}
+    print(f"| condition | median \\|error\\| ({' / '.join(sorted(figures))} figures) | worst | within 15 % "
+          f"| within 30 % | within a factor of 2 | the paper's trends holding |")
+    print("|---|---|---|---|---|---|---|")
+    for m in lines:
+        c = CASE_NAME.match(m["case"])
+        case = f"{c['speed']} km/h, {c['round']} mm, {c['bearing']} deg" if c else m["case"]
+        print(f"| {m['cond']} | {m['median']} | {m['worst']} ({m['what']}, {case}) | {m['w15']} | {m['w30']} "
+              f"| {m['w2']} | {m['trends'] or '-'} |")
+
+
 # --- the overview figure ----------------------------------------------------
 
 def figure() -> None:
@@ -257,15 +420,24 @@ def main(argv=None) -> int:
     g.add_argument("--check", action="store_true", help="fail where a document differs from what is printed")
     g.add_argument("--write", action="store_true", help="rewrite the documents with what is printed")
     g.add_argument("--figure", action="store_true", help="draw docs/figures/readme_overview.png")
-    ap.add_argument("what", nargs="?", choices=("headline", "io-table"), help="print one generated part")
+    ap.add_argument("--slow", action="store_true",
+                    help="with --check or --write: also the regions marked slow (from out/figures/)")
+    printers = {"headline": headline, "io-table": io_table, "cached": None, "study-table": study_table,
+                "study-summary": study_summary, "study-road": study_road, "study-vehicles": study_vehicles}
+    ap.add_argument("what", nargs="?", choices=tuple(printers), help="print one generated part")
+    ap.add_argument("file", nargs="?", help="with cached: the saved output's name in out/figures/")
     a = ap.parse_args(argv)
     if sum((a.check, a.write, a.figure, a.what is not None)) != 1:
-        ap.error("expected one of --check, --write, --figure, headline, io-table")
-    if a.what == "headline":
-        headline()
+        ap.error(f"expected one of --check, --write, --figure, {', '.join(printers)} (cached FILE)")
+    if (a.what == "cached") != (a.file is not None):
+        ap.error("cached takes one FILE, and only cached does")
+    if a.slow and not (a.check or a.write):
+        ap.error("--slow goes with --check or --write")
+    if a.what == "cached":
+        cached(a.file)
         return 0
-    if a.what == "io-table":
-        io_table()
+    if a.what is not None:
+        printers[a.what]()
         return 0
     if a.figure:
         figure()
@@ -275,7 +447,7 @@ def main(argv=None) -> int:
         path = ROOT / doc
         text = path.read_text()
         try:
-            new = regenerate(text)
+            new = regenerate(text, slow=a.slow)
         except CommandFailed as e:
             print(f"{doc}: {e}", file=sys.stderr)
             return 1

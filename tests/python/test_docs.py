@@ -1,9 +1,12 @@
 """The documentation says what the code does.
 
 - The README's examples run as printed (extracted from the README) and print
-  the text the README shows; every printed region of the README and of
-  examples/control/README.md is what its command prints now
-  (scripts/readme_figures.py; `--write` regenerates them).
+  the text the README shows; every printed region of the README and of the
+  docs of readme_figures.DOCUMENTS is what its command prints now
+  (scripts/readme_figures.py; `--write` regenerates them); the regions marked
+  slow (from the study, the manoeuvres, the driver sensitivity) name an
+  output that scripts/regenerate_figures.sh saves, and `--slow` fills them
+  from it.
 - The README's performance summary is drawn from docs/performance.md's tables.
 - Every variable name a description quotes is a variable of that FMU.
 - Each FMU carries the page of its own API (documentation/index.html), whose
@@ -57,6 +60,100 @@ def test_regions_exist_where_figures_are_shown():
         assert f"<!-- printed-by: python scripts/{what} -->" in readme
     control = (ROOT / "examples" / "control" / "README.md").read_text()
     assert control.count("<!-- printed-by: python examples/control/") == 2
+
+
+def _slow_regions():
+    return [(doc, cmd, options) for doc in readme_figures.DOCUMENTS
+            for cmd, options in readme_figures.regions((ROOT / doc).read_text()) if "slow" in options]
+
+
+def test_slow_regions_read_what_the_regeneration_script_saves():
+    script = (ROOT / "scripts" / "regenerate_figures.sh").read_text()
+    slow = _slow_regions()
+    assert {doc for doc, _, _ in slow} == {"docs/validation.md", "docs/manoeuvres.md", "docs/model.md"}
+    for doc, cmd, options in slow:
+        prog, what, *name = cmd.split()[1:]
+        assert prog == "scripts/readme_figures.py" and what in ("cached", "study-table", "study-summary",
+                                                                       "study-road", "study-vehicles"), (doc, cmd)
+        # the script writes each saved output into $CACHE (out/figures/): the study its folder
+        names = [name[0]] if what == "cached" else ["road"] if what == "study-road" else \
+            ["study", "study-no-relaxation"] if what == "study-vehicles" else ["study"]
+        for name in names:
+            assert f'"$CACHE/{name}"' in script, (doc, name)
+    # every other printed region of the docs runs in the check, and none reads a saved output
+    for doc in readme_figures.DOCUMENTS:
+        for cmd, options in readme_figures.regions((ROOT / doc).read_text()):
+            reads_saved = cmd.split()[2:3] in (["cached"], ["study-table"], ["study-summary"], ["study-road"],
+                                               ["study-vehicles"])
+            assert ("slow" in options) == reads_saved, (doc, cmd)
+
+
+def test_slow_regions_are_filled_from_the_saved_output_only_with_slow(tmp_path, monkeypatch):
+    text = (ROOT / "docs" / "manoeuvres.md").read_text()
+    assert readme_figures.regenerate(text) == text            # without --slow: left as they stand
+    printed = ("== a manoeuvre [paper]: its title [1.0 s]\n  a metric: 1 deg/g\n\n"
+               "== report: every standard's metrics per vehicle\n"
+               "| manoeuvre | metric | paper | engineering |\n|---|---|---|---|\n"
+               "| iso3888-2-shot-in-lane-change | least peak curvature | 1 1/m | 2 1/m |\n"
+               "wrote metrics.md, metrics.json and 0 figures to /tmp/man\n")
+    (tmp_path / "manoeuvres.txt").write_text(printed)
+    monkeypatch.setenv("FIGURES_CACHE", str(tmp_path))
+    readme_figures._printed.cache_clear()
+    try:
+        new = readme_figures.regenerate(text, slow=True)
+    finally:
+        readme_figures._printed.cache_clear()
+    assert "```text\n" + printed + "```\n<!-- end printed-by -->" in new
+    table = printed.split("\n\n== report: every standard's metrics per vehicle\n")[1].split("wrote")[0]
+    assert "stands):\n\n" in text and "-->\n" + table + "<!-- end printed-by -->" in new
+    assert new.count("<!-- end printed-by -->") == text.count("<!-- end printed-by -->")
+    # a missing saved output is an error that names the script, not an empty region
+    monkeypatch.setenv("FIGURES_CACHE", str(tmp_path / "none"))
+    with pytest.raises(readme_figures.CommandFailed, match="regenerate_figures.sh"):
+        readme_figures.regenerate(text, slow=True)
+    readme_figures._printed.cache_clear()
+
+
+def test_the_study_table_is_the_studys_csv_in_si_units(tmp_path, monkeypatch):
+    """One row of a study's table.csv (display units) comes out as
+    docs/validation.md's row: rad/s, rad, m, N."""
+    import csv
+
+    head = ["case", "steering", "outcome", "outcome_time [s]"]
+    row = ["40kmh-75mm-45deg", "held", "completed", "5.0"]
+    for key, v, paper, diff in (("peak_abs_yaw_rate [deg/s]", 8.781978, 4.870141, 0.8032),
+                                ("peak_abs_yaw_angle [deg]", 2.276418, 1.489690, 0.5281),
+                                ("peak_abs_lateral_displacement [m]", 1.088138, 1.1, -0.0108)):
+        stem = key.split(" ")[0]
+        head += [key, f"paper_{key}", f"rel_diff_{stem} [1]"]
+        row += [v, paper, diff]
+    head += ["peak_abs_roll_angle [deg]", "min_normal_load [kN]", "lift_off_duration [s]"]
+    row += [13.38388, 2.3154, 0.529]
+    (tmp_path / "study").mkdir()
+    with open(tmp_path / "study" / "table.csv", "w", newline="") as f:
+        csv.writer(f).writerows([head, row])
+    monkeypatch.setenv("FIGURES_CACHE", str(tmp_path))
+    out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-table"])
+    assert out.splitlines()[2] == ("| 40kmh-75mm-45deg | steering wheel held | completed | 0.1533 | 0.085 | +80 % "
+                                   "| 0.0397 | 0.026 | +53 % | 1.088 | 1.1 | -1 % | 13.4 | 2315 | 0.529 |")
+    # the summary lines of the study's table.md, as the table below it
+    (tmp_path / "study" / "table.md").write_text(
+        "| a table |\n\n- steering wheel held: over 24 figures, median error 50 %, worst +101 % (peak yaw rate, "
+        "40kmh-57mm-90deg); 6 within 15 %, 7 within 30 %, 23 within a factor of 2; 20 of 20 of the paper's "
+        "trends hold.\n")
+    out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-summary"])
+    assert out.splitlines()[2] == ("| steering wheel held | 50 % | +101 % (peak yaw rate, 40 km/h, 57 mm, 90 deg) "
+                                   "| 6 | 7 | 23 | 20 of 20 |")
+    assert "(24 figures)" in out.splitlines()[0]
+    # each vehicle's summary lines (vehicles.md), and the run without relaxation as its own row
+    line = ("- steering wheel held: over 24 figures, median error 27 %, worst +87 % (peak yaw rate, 40kmh-57mm-90deg); "
+            "4 within 15 %, 13 within 30 %, 21 within a factor of 2; 18 of 20 of the paper's trends hold.\n")
+    (tmp_path / "study" / "vehicles.md").write_text("# title\n\n## paper (tables and figures in `./`)\n\n" + line)
+    (tmp_path / "study-no-relaxation").mkdir()
+    (tmp_path / "study-no-relaxation" / "vehicles.md").write_text("## engineering (tables in `./`)\n\n" + line)
+    out = readme_figures._run([sys.executable, "scripts/readme_figures.py", "study-vehicles"]).splitlines()
+    assert out[2:] == [f"| {v} | held | 27 % | +87 % (peak yaw rate, 40 km/h 57 mm 90 deg) | 4 of 24 | 13 of 24 "
+                       f"| 18 of 20 |" for v in ("paper", "engineering without relaxation")]
 
 
 def test_a_stale_figure_is_caught():
