@@ -70,6 +70,13 @@ def _logger_proxy():
     return _PROXY
 
 
+# (fmi2 function attribute of Instance, ctypes value type, conversion) per variable type
+_GETTERS = {"Real": ("get_real", ctypes.c_double, float), "Boolean": ("get_boolean", ctypes.c_int, bool),
+            "Integer": ("get_integer", ctypes.c_int, int), "Enumeration": ("get_integer", ctypes.c_int, int)}
+_SETTERS = {"Real": ("set_real", ctypes.c_double, float), "Boolean": ("set_boolean", ctypes.c_int, bool),
+            "Integer": ("set_integer", ctypes.c_int, int), "Enumeration": ("set_integer", ctypes.c_int, int)}
+
+
 class FmiCallError(Exception):
     """An fmi2 call returned fmi2Discard, fmi2Error or fmi2Fatal (or raised):
     ``status`` is the FMI status name, ``phase`` what was being done,
@@ -134,6 +141,7 @@ class Instance:
         self.slave = FMU2Slave(guid=fmu.md.guid, unzipDirectory=fmu.unzipdir,
                                modelIdentifier=fmu.md.coSimulation.modelIdentifier, instanceName=name)
         self.instantiations = 0
+        self._get_plans: dict = {}
         self._instantiate()
 
     # --- the instance -------------------------------------------------------------
@@ -159,7 +167,7 @@ class Instance:
         self.c = self.slave.component
         self.do_step, self.get_real, self.set_real = f["fmi2DoStep"], f["fmi2GetReal"], f["fmi2SetReal"]
         self.get_boolean, self.set_boolean = f["fmi2GetBoolean"], f["fmi2SetBoolean"]
-        self.get_integer = f["fmi2GetInteger"]
+        self.get_integer, self.set_integer = f["fmi2GetInteger"], f["fmi2SetInteger"]
         self.instantiations += 1
         self.fresh = True
 
@@ -196,19 +204,42 @@ class Instance:
             raise FmiCallError(phase, STATUS_NAMES.get(e.status, "error"), self.messages[n0:]) from None
 
     def set(self, **values):
+        """Set VALUES (name -> value, in the FMU's units) in order, one
+        fmi2Set call per run of variables of one type (a case's start values
+        are a handful of calls, not one each). The error of a refused value
+        names it (the one the FMU's message names) and carries the FMU's
+        messages."""
+        run: list = []
         for name, value in values.items():
             v = self.vars[name]
-            shown = v.fmt(value) if v.type == "Real" else value
-            phase = f"setting {name} = {shown}"
-            vr = [v.value_reference]
-            if v.type == "Real":
-                self.call(phase, self.slave.setReal, vr, [float(value)])
-            elif v.type == "Boolean":
-                self.call(phase, self.slave.setBoolean, vr, [bool(value)])
-            elif v.type in ("Integer", "Enumeration"):
-                self.call(phase, self.slave.setInteger, vr, [int(value)])
-            else:
-                raise FmiCallError(phase, "error", [], f"variables of type {v.type} cannot be set")
+            if v.type not in _SETTERS:
+                raise FmiCallError(f"setting {name} = {value}", "error", [], f"variables of type {v.type} cannot be set")
+            if run and self.vars[run[-1][0]].type != v.type:
+                self._set_run(run)
+                run = []
+            run.append((name, value))
+        if run:
+            self._set_run(run)
+
+    def _set_run(self, run: list) -> None:
+        kind = self.vars[run[0][0]].type
+        fn_name, ctype, convert = _SETTERS[kind]
+        fn = getattr(self, fn_name)
+        n = len(run)
+        vrs = (ctypes.c_uint * n)(*[self.vars[name].value_reference for name, _ in run])
+        vals = (ctype * n)(*[convert(value) for _, value in run])
+        n0 = len(self.messages)
+        st = fn(self.c, vrs, n, vals)
+        if st <= 1:
+            return
+        # a refusal leaves the instance in its error state (nothing can be
+        # set again to find the culprit): the FMU's message names it
+        said = self.messages[n0:]
+        name, value = next(((nm, val) for nm, val in run if any(nm in m for m in said)), run[0])
+        v = self.vars[name]
+        shown = v.fmt(value) if v.type == "Real" else value
+        what = f"{name} = {shown}" if n == 1 or any(name in m for m in said) else ", ".join(nm for nm, _ in run)
+        raise FmiCallError(f"setting {what}", STATUS_NAMES.get(st, "error"), said)
 
     def vr(self, *names) -> list[int]:
         return [self.vars[n].value_reference for n in names]
@@ -218,17 +249,32 @@ class Instance:
         return self.get(name)[0]
 
     def get(self, *names) -> list:
-        out = []
-        for name in names:
-            v = self.vars[name]
-            vr = [v.value_reference]
-            if v.type == "Real":
-                out.append(self.slave.getReal(vr)[0])
-            elif v.type == "Boolean":
-                out.append(bool(self.slave.getBoolean(vr)[0]))
-            else:
-                out.append(self.slave.getInteger(vr)[0])
+        """The values of NAMES (Real as float, Boolean as bool, Integer and
+        Enumeration as int): one fmi2Get call per type, on arrays made once
+        per list of names (a sweep reads the same outputs case after case)."""
+        plan = self._get_plans.get(names)
+        if plan is None:
+            plan = self._get_plans[names] = self._get_plan(names)
+        out = [None] * len(names)
+        for fn_name, vrs, buf, slots, convert in plan:
+            st = getattr(self, fn_name)(self.c, vrs, len(slots), buf)
+            if st > 1:
+                raise FmiCallError(f"reading {', '.join(names[j] for j in slots)}", STATUS_NAMES.get(st, "error"),
+                                   self.messages[-3:])
+            for j, x in zip(slots, buf):
+                out[j] = convert(x)
         return out
+
+    def _get_plan(self, names: tuple) -> list:
+        """[(getter, value references, value buffer, positions in NAMES, convert)] per type."""
+        by_getter: dict = {}
+        for j, name in enumerate(names):
+            by_getter.setdefault(_GETTERS[self.vars[name].type], []).append(j)
+        plan = []
+        for (fn_name, ctype, convert), slots in by_getter.items():
+            vrs = (ctypes.c_uint * len(slots))(*[self.vars[names[j]].value_reference for j in slots])
+            plan.append((fn_name, vrs, (ctype * len(slots))(), slots, convert))
+        return plan
 
     def initialize(self, start_values: dict, stop_time_s: float | None = None, start_time_s: float = 0.0):
         """(fmi2Reset when used before) -> fmi2SetupExperiment -> start values

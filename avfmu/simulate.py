@@ -79,6 +79,9 @@ class Result:
     wall_s: float = 0.0
     cpu_s: float = 0.0
     driver_info: dict = field(default_factory=dict)
+    #: of cpu_s, the CPU inside the fmi2DoStep calls (where ctypes has let go
+    #: of the GIL); None when not measured (run: Python between every step)
+    step_cpu_s: float | None = None
 
 
 def _start_values(inst: Instance, case: Case) -> dict:
@@ -269,6 +272,8 @@ def can_run_summary(inst: Instance, case: Case) -> bool:
 
 
 FINAL_OUTPUTS = ("yaw_angle", "lateral_displacement", "longitudinal_speed")
+#: what run_summary reads at the end, in one call per type
+_SUMMARY_READ = (*metricsmod.SUMMARY_OUTPUTS, *FINAL_OUTPUTS, "shots_fired")
 
 
 def run_summary(inst: Instance, case: Case) -> Result:
@@ -278,7 +283,7 @@ def run_summary(inst: Instance, case: Case) -> Result:
     n, h = case.n_steps, case.step_s
     fire = sorted(k for k in case.fire_steps if 0 <= k < n)
     points = sorted({0, n, *fire, *(k + 1 for k in fire)})
-    phase, status, t_done = "starting", "ok", 0.0
+    phase, status, t_done, step_cpu = "starting", "ok", 0.0, 0.0
     try:
         inst.initialize(_start_values(inst, case), stop_time_s=n * h)
         # the bare C function, as run() uses: fmpy's wrapper raises on a
@@ -288,7 +293,9 @@ def run_summary(inst: Instance, case: Case) -> Result:
             if a in fire or (a - 1) in fire:
                 inst.set(fire_trigger=a in fire)
             phase = f"fmi2DoStep from t = {a * h:.6g} s to {b * h:.6g} s"
+            t_step = time.thread_time()
             st = do_step(c, a * h, b * h - a * h, 1)
+            step_cpu += time.thread_time() - t_step
             if st > 1:
                 status = STATUS_NAMES.get(st, "error")
                 break
@@ -308,15 +315,16 @@ def run_summary(inst: Instance, case: Case) -> Result:
     m["end_time_s"] = t_done
     if outcome.kind in (COMPLETED, ROLLED_OVER) or t_done > 0:
         try:
-            summary = {name: inst.value(name) for name in metricsmod.SUMMARY_OUTPUTS}
-            final = {name: inst.value(name) for name in (*FINAL_OUTPUTS, "shots_fired")}
+            values = inst.get(*_SUMMARY_READ)  # one fmi2GetReal, one fmi2GetInteger
+            summary = dict(zip(metricsmod.SUMMARY_OUTPUTS, values))
+            final = dict(zip(_SUMMARY_READ[len(metricsmod.SUMMARY_OUTPUTS):], values[len(metricsmod.SUMMARY_OUTPUTS):]))
             m = metricsmod.from_summary(summary, final, t_done)
         except Exception:
             pass  # outputs unavailable after this end: metrics stay NaN
     if outcome.kind == FAILED:
         inst.recreate()
     return Result(case, outcome, m, None, list(inst.messages), time.perf_counter() - t_wall,
-                  time.thread_time() - t_cpu)
+                  time.thread_time() - t_cpu, step_cpu_s=step_cpu)
 
 
 def outcome_exit_note(results) -> str:

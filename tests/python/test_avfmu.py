@@ -125,6 +125,32 @@ def test_refused_value_carries_the_fmus_reason(inst):
     assert ok.outcome.kind == COMPLETED and ok.outcome.time_s == pytest.approx(0.2)
 
 
+def test_a_refused_value_among_others_is_named_alone(inst):
+    """Start values go to the FMU one fmi2SetReal per run of Reals: when the
+    FMU refuses one of them, the error names that value (not its batch) and
+    carries the FMU's own reason once, and the instance runs a case next."""
+    from avfmu.instance import FmiCallError
+    with pytest.raises(FmiCallError) as e:
+        inst.initialize({"initial_speed": 10.0, "road_friction": 5.0, "turret_bearing": 0.5})
+    assert e.value.phase.startswith("setting road_friction = "), e.value.phase
+    assert "initial_speed" not in e.value.phase and "turret_bearing" not in e.value.phase
+    assert len([m for m in e.value.messages if "road_friction" in m]) == 1, e.value.messages
+    ok = run(inst, Case(inst.vars.start_values(FIRING), duration_s=0.2))
+    assert ok.outcome.kind == COMPLETED
+
+
+def test_get_by_type_in_one_call_equals_one_at_a_time(inst):
+    """Instance.get reads Reals, Booleans and Integers in one call per type;
+    each value equals its own single read, bit for bit, with its type."""
+    run(inst, Case(inst.vars.start_values(FIRING), duration_s=1.6, fire_times_s=(1.5,)))
+    names = ("yaw_rate", "shots_fired", "wheel_lift_off", "roll_angle", "tipped_over", "ammunition")
+    together = inst.get(*names)
+    alone = [inst.get(n)[0] for n in names]
+    assert [type(v) for v in together] == [float, int, bool, float, bool, int]
+    assert together == alone and together[1] == 1 and together[5] == 2
+    assert together == inst.get(*names)  # the arrays are kept per list of names: a second read is the same
+
+
 def test_rollover_is_an_outcome_with_series_and_metrics_to_its_end(inst):
     sv = inst.vars.start_values({**FIRING, "ammunition": "custom", "custom_projectile_mass": 20.0})
     r = run(inst, Case(sv, fire_times_s=(1.5,)))
