@@ -232,6 +232,13 @@ def sweep(quick: bool) -> dict:
                     f"{speedup[0]['speedup_2_over_1']:.2f} x, at a load average of {speedup[0]['load_average']:.2f} "
                     "(a wall-time ratio: it means something on idle cores only)." if speedup
                     else "Two workers over one: (not measured).")
+    two = [r for r in lines_with(out, "sweep-cli workers=") if int(r["workers"]) == 2 and "gil_held_fraction" in r]
+    if two:
+        speedup_text += (f" What bounds it on any load: of the CLI's CPU while running 2 workers, "
+                         f"{1 - two[0]['gil_held_fraction']:.3f} is inside fmi2DoStep (ctypes releases the GIL), "
+                         f"{two[0]['gil_held_fraction']:.3f} is the rest, which may hold the GIL; Amdahl's law "
+                         f"bounds two workers at 2/(1 + {two[0]['gil_held_fraction']:.3f}) = "
+                         f"{two[0]['amdahl_2_bound']:.2f} x one.")
     labels = {"stepwise": "5 000 fmi2DoStep of 1 ms, 9 outputs read at each",
               "summary": "3 fmi2DoStep per case, summary outputs read at the end"}
     rows = []

@@ -12,7 +12,13 @@ CLI's own psutil reading of the tree at the run's start and end), the CPU
 to start (Python, imports, cluster, shipping the FMU) and the whole
 process's CPU from exec to exit, and the cases per wall second while
 running, whose ratio between 2 workers and 1 is the speed-up (meaningful on
-idle cores only: the load average is printed).
+idle cores only: the load average is printed). And what bounds that ratio
+whatever the load: the CLI's reading of the CPU its worker threads spent
+inside fmi2DoStep, where ctypes has released the GIL; the rest of the
+process's CPU while running (its Python per case, the event loop of the
+scheduler, worker and client, writing the rows) may hold the GIL, a
+fraction f of the whole, and Amdahl's law bounds two workers at 2/(1+f)
+times one (gil_held_fraction, amdahl_2_bound).
 
 model: each worker process extracts nothing (the FMU is extracted once), loads the
 FMU's binary with fmpy's FMU2Slave once and runs its share of the cases one
@@ -194,6 +200,7 @@ def _reap_all() -> None:
 
 CLI_RUN = re.compile(r"after start-up ([0-9.]+) s: ")
 CLI_CPU = re.compile(r"process-tree CPU .*?: ([0-9.]+) s starting, ([0-9.]+) s running the cases")
+CLI_GIL = re.compile(r"GIL: ([0-9.]+) s of the ([0-9.]+) s inside fmi2DoStep .*?, the rest, ([0-9.]+) of it")
 
 
 def run_cli(desc: Path, fmu: Path, workers: int, work_dir: str) -> dict:
@@ -209,8 +216,8 @@ def run_cli(desc: Path, fmu: Path, workers: int, work_dir: str) -> dict:
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         raise SystemExit(f"sweep_throughput.py: {' '.join(cmd)} failed ({p.returncode}):\n{p.stdout}{p.stderr}")
-    run_wall, cpu = CLI_RUN.search(p.stdout), CLI_CPU.search(p.stdout)
-    if not (run_wall and cpu):
+    run_wall, cpu, gil = CLI_RUN.search(p.stdout), CLI_CPU.search(p.stdout), CLI_GIL.search(p.stdout)
+    if not (run_wall and cpu and gil):
         raise SystemExit(f"sweep_throughput.py: no figures in the CLI's output:\n{p.stdout}")
     n = int(re.search(r"(\d+) run \(", p.stdout).group(1))
     total_cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
@@ -223,7 +230,9 @@ def run_cli(desc: Path, fmu: Path, workers: int, work_dir: str) -> dict:
             f.unlink(missing_ok=True)
     return {"workers": workers, "cases": n, "cases_per_cpu_s": n / run_cpu, "cpu_ms_per_case": run_cpu / n * 1e3,
             "cases_per_s": n / run_s, "startup_cpu_s": float(cpu.group(1)), "process_cpu_s": total_cpu,
-            "process_cases_per_cpu_s": n / total_cpu, "fixed_cpu_s": total_cpu - run_cpu, "process_wall_s": wall}
+            "process_cases_per_cpu_s": n / total_cpu, "fixed_cpu_s": total_cpu - run_cpu, "process_wall_s": wall,
+            "step_ms_per_case": float(gil.group(1)) / n * 1e3, "gil_held_fraction": float(gil.group(3)),
+            "amdahl_2_bound": 2 / (1 + float(gil.group(3)))}
 
 
 def measure_cli(fmu: Path, workers: list, n: int, repeat: int) -> None:

@@ -84,6 +84,15 @@ def cmd_run(a) -> int:
             print(f"sweep '{sw.name}': process-tree CPU (this process, scheduler, workers): "
                   f"{r.cpu_startup_s:.3f} s starting, {r.cpu_run_s:.3f} s running the cases: "
                   f"{r.run / r.cpu_run_s:.1f} cases per CPU second")
+        if r.cpu_run_s and r.step_cpu_s:
+            # ctypes releases the GIL inside fmi2DoStep; the rest of the
+            # process's CPU (Python, the event loop, the other FMI calls) may
+            # hold it, and code that holds it runs one thread at a time
+            held = max(0.0, r.cpu_run_s - r.step_cpu_s) / r.cpu_run_s
+            print(f"sweep '{sw.name}': GIL: {r.step_cpu_s:.3f} s of the {r.cpu_run_s:.3f} s inside fmi2DoStep "
+                  f"(the GIL released), the rest, {held:.4f} of it, may hold the GIL: were all of it held, "
+                  f"{r.workers} worker thread(s) would reach at most "
+                  f"{1 / (held + (1 - held) / max(r.workers, 1)):.3g} x one (two at most {2 / (1 + held):.3g} x)")
     if r.complete:
         print(f"wrote {r.rows} rows to {r.output} ({r.format})")
         if a.csv and r.format != "csv":
@@ -149,7 +158,7 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--processes", action="store_true",
                    help="LocalCluster workers as processes (isolated) rather than threads of this process")
     r.add_argument("--cases-per-task", type=positive_int,
-                   help="cases in one Dask task (default: about 4 tasks per worker thread, at most 32 cases)")
+                   help="cases in one Dask task (default: about 2 tasks per worker thread, at most 32 cases)")
     r.add_argument("--format", choices=["parquet", "csv"], help="output format (default from the extension)")
     r.add_argument("--csv", action="store_true", help="also write a CSV copy beside the Parquet file")
     r.add_argument("--retry-failed", action="store_true", help="on resume, run the cases that ended early again")

@@ -50,6 +50,10 @@ class CaseRunner:
         self.inst = self.fmu.instance(instance_name)
         self.worker = f"{socket.gethostname()}:{os.getpid()}"
         self.cases_run = 0
+        #: CPU seconds inside fmi2DoStep over this runner's cases (summary
+        #: stepping only), where ctypes has released the GIL: the rest of a
+        #: case's CPU is Python that holds it
+        self.step_cpu_s = 0.0
 
     @property
     def instantiations(self) -> int:
@@ -78,6 +82,7 @@ class CaseRunner:
         summary = not simulation.get("series") and can_run_summary(self.inst, case)
         r = run_summary(self.inst, case) if summary else run(self.inst, case)
         self.cases_run += 1
+        self.step_cpu_s += r.step_cpu_s or 0.0
         row.update(r.metrics)
         o = r.outcome
         row.update(outcome=o.kind, outcome_time_s=o.time_s, outcome_reason=o.reason,

@@ -9,7 +9,7 @@ third-party packages (workers that are threads of this process get only the
 FMU: the code is here). Each worker process unpacks the FMU once, before the
 cases, and keeps one :class:`~sweep.fmu.CaseRunner` (one FMU instance) per
 worker thread, made on its first case and reset between cases. Cases are
-submitted in chunks (about 4 tasks per worker thread, so that the
+submitted in chunks (about 2 tasks per worker thread, so that the
 scheduler's cost per task stays off the hot path) through a bounded window
 of in-flight futures, and rows are written as they complete (see store.py).
 
@@ -129,14 +129,30 @@ def _discard_runner(digest: str) -> None:
             pass
 
 
+#: tasks per worker thread (TASKS_PER_THREAD) and cases per task at most
+#: (MAX_CASES_PER_TASK) by default: each task costs the event loop of the
+#: embedded cluster (scheduler, worker and client in one) about 3-8 ms of CPU
+#: (measured on the paper grid: 1.3 ms per case at 6 cases a task, 0.65 at
+#: 24), CPU that holds the GIL the worker threads need between their FMU
+#: calls; two tasks per thread still let a thread whose task ended early
+#: take another's second
+TASKS_PER_THREAD, MAX_CASES_PER_TASK = 2, 32
+
+
 def chunk_size(n_cases: int, n_threads: int, simulation: dict, cases_per_task: int | None = None) -> int:
-    """Cases per task: about 4 tasks per worker thread (enough to even out
-    the threads' ends, few enough that the scheduler's cost per task stays
-    off the hot path), at most 32 cases (a task's rows are written when it
-    ends), at least 1; CASES_PER_TASK when given."""
+    """Cases per task: about TASKS_PER_THREAD tasks per worker thread (enough
+    to even out the threads' ends, few enough that the scheduler's cost per
+    task stays off the hot path), at most MAX_CASES_PER_TASK cases (a task's
+    rows are written when it ends), at least 1; CASES_PER_TASK when given."""
     if cases_per_task:
         return cases_per_task
-    return max(1, min(32, -(-n_cases // max(1, 4 * n_threads))))
+    return max(1, min(MAX_CASES_PER_TASK, -(-n_cases // max(1, TASKS_PER_THREAD * n_threads))))
+
+
+def step_cpu_s() -> float:
+    """CPU seconds inside fmi2DoStep so far, over this process's runners."""
+    with _LOCK:
+        return sum(r.step_cpu_s for _, r in _ALL_RUNNERS)
 
 
 def worker_stats() -> dict:
@@ -259,6 +275,7 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
                 for i, cid, p in todo:
                     take({"case_index": i, "case_id": cid, **p, **runner.run(p, sim)})
             finally:
+                state["step_cpu"] = runner.step_cpu_s
                 runner.close()
         else:
             import dask
@@ -286,13 +303,14 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
     cpu = [state.get(k) for k in ("cpu0", "cpu_run", "cpu_end")]
     cpu_startup = cpu[1] - cpu[0] if None not in cpu[:2] else None
     cpu_run = cpu[2] - cpu[1] if None not in cpu[1:] else None
+    step_cpu = state.get("step_cpu")
     complete = not interrupted and skipped + n_new == len(sweep.cases)
     units = store.column_units(sweep, _variables(fmu_path)) if complete and fmt == "csv" else None
     rows = store.finalize(output, fmt, schema, units) if complete else None
     return Result(total=len(sweep.cases), skipped=skipped, run=n_new, ok=counts["ok"],
                   failed=counts["failed"], wall_s=wall, workers=state["workers"],
                   run_s=run_s, rate=n_new / run_s if run_s > 0 else 0.0, complete=complete,
-                  cpu_startup_s=cpu_startup, cpu_run_s=cpu_run,
+                  cpu_startup_s=cpu_startup, cpu_run_s=cpu_run, step_cpu_s=step_cpu,
                   interrupted=interrupted, rows=rows, output=output, format=fmt)
 
 
@@ -373,13 +391,15 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
 
     from distributed import as_completed
 
-    if not workers_in_this_process(client):
+    in_process = workers_in_this_process(client)
+    if not in_process:
         ship_package(client)  # (in this process the code is here: loading the zip would reload it)
     digest = ship_fmu(client, fmu_path)
     client.run(prepare_worker, digest)
     nthreads = sum(client.nthreads().values()) or 1
     state["workers"] = nthreads
     state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()  # cluster up, FMU on the workers
+    step0 = step_cpu_s() if in_process else None
     window = max(4, 2 * nthreads)
     size = chunk_size(len(todo), nthreads, sim, cases_per_task)
     pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
@@ -426,6 +446,8 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
         if stop["flag"]:
             client.cancel(list(ac.futures))
             return True
+        if in_process:  # the GIL's share is told for workers that are threads of this process
+            state["step_cpu"] = step_cpu_s() - step0
         return False
     finally:
         if previous is not None:

@@ -167,6 +167,19 @@ def test_batched_tasks_equal_one_case_tasks_and_serial(tmp_path, sweep_fmu, vari
                                                        "completed"]
 
 
+def test_the_cpu_inside_the_fmu_is_part_of_the_cases_cpu(tmp_path, sweep_fmu, variables):
+    """The GIL figure's parts: the CPU inside fmi2DoStep (summary stepping,
+    GIL released) is part of the process's CPU while running and of the
+    cases' own CPU, serially and on thread workers; with worker processes it
+    is not claimed (their GIL is not this process's)."""
+    sw = specmod.parse(tomllib.loads(SMALL), variables)
+    for kw in ({"serial": True}, {"workers": 2}):
+        out = tmp_path / f"gil{len(kw)}{kw.get('workers', 0)}.parquet"
+        r = run_sweep(sw, sweep_fmu, out, progress=False, **kw)
+        cases_cpu = store.read_result(out)["cpu_s"].sum()
+        assert r.complete and 0.0 < r.step_cpu_s <= cases_cpu <= r.cpu_run_s, (kw, r.step_cpu_s, cases_cpu, r.cpu_run_s)
+
+
 def test_a_case_that_raises_fails_alone_in_its_batch(tmp_path, sweep_fmu, variables, monkeypatch):
     """A case whose run raises (here a stand-in fault in the runner) is a
     failed row naming the exception; the other cases of its task run on and
@@ -235,8 +248,8 @@ def test_the_run_before_the_shot_differs_between_bearings_only_in_the_turret(swe
 
 def test_chunk_size_keeps_a_few_tasks_per_thread():
     from sweep.runner import chunk_size
-    assert chunk_size(48, 1, {}) == 12 and chunk_size(48, 2, {}) == 6   # 4 tasks per thread
-    assert chunk_size(5, 2, {}) == 1 and chunk_size(10_000, 2, {}) == 32
+    assert chunk_size(48, 1, {}) == 24 and chunk_size(48, 2, {}) == 12   # 2 tasks per thread
+    assert chunk_size(5, 2, {}) == 2 and chunk_size(3, 2, {}) == 1 and chunk_size(10_000, 2, {}) == 32
     assert chunk_size(48, 2, {}, cases_per_task=48) == 48
 
 
