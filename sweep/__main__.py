@@ -158,7 +158,8 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--processes", action="store_true",
                    help="LocalCluster workers as processes (isolated) rather than threads of this process")
     r.add_argument("--cases-per-task", type=positive_int,
-                   help="cases in one Dask task (default: about 2 tasks per worker thread, at most 32 cases)")
+                   help="cases in one pull of a thread worker (default at most 4) or in one Dask task of "
+                        "other workers (default: about 2 tasks per worker thread, at most 32 cases)")
     r.add_argument("--format", choices=["parquet", "csv"], help="output format (default from the extension)")
     r.add_argument("--csv", action="store_true", help="also write a CSV copy beside the Parquet file")
     r.add_argument("--retry-failed", action="store_true", help="on resume, run the cases that ended early again")

@@ -8,10 +8,13 @@ cluster needs neither this source tree nor a shared file system, only the
 third-party packages (workers that are threads of this process get only the
 FMU: the code is here). Each worker process unpacks the FMU once, before the
 cases, and keeps one :class:`~sweep.fmu.CaseRunner` (one FMU instance) per
-worker thread, made on its first case and reset between cases. Cases are
-submitted in chunks (about 2 tasks per worker thread, so that the
-scheduler's cost per task stays off the hot path) through a bounded window
-of in-flight futures, and rows are written as they complete (see store.py).
+worker thread, made on its first case and reset between cases. Workers that
+are threads of this process get one task each (:func:`drain_cases`), which
+pulls the cases a few at a time from a queue of this process and hands the
+rows back through another, so that the scheduler's cost per task, CPU that
+holds the GIL, is paid once per thread; other workers get the cases in
+chunks (about 2 tasks per worker thread) through a bounded window of
+in-flight futures. Rows are written as they complete (see store.py).
 
 The embedded LocalCluster's workers are threads of this process by default:
 the FMU's calls go through ctypes, which releases the GIL, and its instances
@@ -29,6 +32,7 @@ second the sweep runs.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import logging
 import os
 import socket
@@ -129,6 +133,40 @@ def _discard_runner(digest: str) -> None:
             pass
 
 
+#: the work of sweeps whose workers are threads of this process, by token:
+#: (chunks to run, rows run, the sweep's stop flag)
+_WORK: dict = {}
+_TOKENS = itertools.count(1)
+
+
+def drain_cases(digest: str, token: str, simulation: dict) -> int:
+    """The one task of a worker thread of this process: chunks from the
+    sweep's queue, run until it is empty or the sweep stops, each chunk's
+    rows handed back through the other queue. The scheduler sees one task
+    per worker thread however many cases, and the threads balance
+    themselves chunk by chunk."""
+    import queue
+    work, done, halt = _WORK[token]
+    n = 0
+    while not halt.is_set():
+        try:
+            chunk = work.get_nowait()
+        except queue.Empty:
+            break
+        try:
+            rows = run_cases(digest, chunk, simulation)
+        except Exception as e:  # (run_cases makes a raising case its failed row: this is anything else)
+            rows = _failed_rows(chunk, f"the task failed: {type(e).__name__}: {e}")
+        done.put(rows)
+        n += len(chunk)
+    return n
+
+
+def _failed_rows(chunk, reason: str) -> list[dict]:
+    return [{"case_index": i, "case_id": cid, **p, "outcome": "failed", "outcome_reason": reason, "worker": ""}
+            for i, cid, p in chunk]
+
+
 #: tasks per worker thread (TASKS_PER_THREAD) and cases per task at most
 #: (MAX_CASES_PER_TASK) by default: each task costs the event loop of the
 #: embedded cluster (scheduler, worker and client in one) about 3-8 ms of CPU
@@ -201,15 +239,17 @@ def make_client(scheduler: str | None = None, workers: int | None = None, proces
 
 def tree_cpu_s() -> float | None:
     """CPU seconds (user + system) of this process and its descendants so far:
-    the living ones' own times and the reaped ones' (their parents' children
-    times). None without psutil."""
+    this process's own to the nanosecond (every thread: ``time.process_time``),
+    the living descendants' own times and the reaped ones' (their parents'
+    children times) to the clock tick. None without psutil."""
     try:
         import psutil
     except ImportError:  # pragma: no cover - psutil comes with distributed
         return None
     me = psutil.Process()
-    total = 0.0
-    for p in [me, *me.children(recursive=True)]:
+    t = me.cpu_times()
+    total = time.process_time() + t.children_user + t.children_system
+    for p in me.children(recursive=True):
         try:
             t = p.cpu_times()
         except psutil.Error:  # ended between the listing and the reading
@@ -389,8 +429,6 @@ def ship_fmu(client, fmu_path: Path) -> str:
 def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=None):
     import signal
 
-    from distributed import as_completed
-
     in_process = workers_in_this_process(client)
     if not in_process:
         ship_package(client)  # (in this process the code is here: loading the zip would reload it)
@@ -400,10 +438,6 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
     state["workers"] = nthreads
     state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()  # cluster up, FMU on the workers
     step0 = step_cpu_s() if in_process else None
-    window = max(4, 2 * nthreads)
-    size = chunk_size(len(todo), nthreads, sim, cases_per_task)
-    pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
-    meta = {}
     stop = {"flag": False}
 
     # Ctrl-C: stop submitting, cancel what is queued, keep what is done; a
@@ -416,6 +450,81 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
             stop["flag"] = True
         previous = signal.signal(signal.SIGINT, on_sigint)
 
+    try:
+        if in_process:
+            interrupted = _run_in_process(client, digest, todo, sim, take, stop, nthreads, cases_per_task)
+        else:
+            interrupted = _run_tasks(client, digest, todo, sim, take, stop, nthreads, cases_per_task)
+        if in_process and not interrupted:  # the GIL's share is told for workers that are threads of this process
+            state["step_cpu"] = step_cpu_s() - step0
+        return interrupted
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+
+
+#: cases per pull from an in-process sweep's queue by default: at most
+#: PULL_CASES, about 8 pulls per thread (a pull costs no scheduler's work)
+PULL_CASES = 4
+
+
+def _run_in_process(client, digest, todo, sim, take, stop, nthreads, cases_per_task=None) -> bool:
+    """Workers that are threads of this process: one drain_cases task per
+    worker thread (pinned to its worker), the chunks and their rows through
+    two queues of this process, the scheduler off the cases' path."""
+    import queue
+    size = cases_per_task or max(1, min(PULL_CASES, -(-len(todo) // (8 * nthreads))))
+    chunks = [todo[i:i + size] for i in range(0, len(todo), size)]
+    work, done, halt = queue.SimpleQueue(), queue.SimpleQueue(), threading.Event()
+    for c in chunks:
+        work.put(c)
+    token = f"{os.getpid()}-{next(_TOKENS)}"
+    _WORK[token] = (work, done, halt)
+    futures = [client.submit(drain_cases, digest, token, sim, key=f"sweep-drain-{token}-{j}",
+                             workers=[addr], allow_other_workers=False, pure=False)
+               for j, addr in enumerate(a for a, n in client.nthreads().items() for _ in range(n))]
+    remaining = len(todo)
+    try:
+        while remaining and not stop["flag"]:
+            try:
+                rows = done.get(timeout=0.2)
+            except queue.Empty:
+                if all(f.done() for f in futures) and done.empty():
+                    break  # every drain ended with chunks left: its task failed before a chunk
+                continue
+            for row in rows:
+                take(row)
+            remaining -= len(rows)
+        if stop["flag"]:
+            halt.set()  # the threads end after their chunk in hand; its rows are dropped
+            client.cancel(futures)
+            return True
+        if remaining:
+            errors = [f.exception() for f in futures if f.status == "error"]
+            reason = f"the task failed: {type(errors[0]).__name__}: {errors[0]}" if errors else "the task ended"
+            while True:
+                try:
+                    chunk = work.get_nowait()
+                except queue.Empty:
+                    break
+                for row in _failed_rows(chunk, reason):
+                    take(row)
+        return False
+    finally:
+        halt.set()
+        _WORK.pop(token, None)
+
+
+def _run_tasks(client, digest, todo, sim, take, stop, nthreads, cases_per_task=None) -> bool:
+    """Workers elsewhere: chunks of about TASKS_PER_THREAD tasks per worker
+    thread through a bounded window of in-flight futures."""
+    from distributed import as_completed
+
+    window = max(4, 2 * nthreads)
+    size = chunk_size(len(todo), nthreads, sim, cases_per_task)
+    pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
+    meta = {}
+
     def submit():
         chunk = None if stop["flag"] else next(pending, None)
         if chunk is None:
@@ -424,31 +533,23 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
         meta[f.key] = chunk
         return f
 
-    try:
-        first = [f for f in (submit() for _ in range(window)) if f is not None]
-        ac = as_completed(first)
-        for f in ac:
-            if stop["flag"]:
-                break
-            chunk = meta.pop(f.key)
-            try:
-                rows = f.result()
-            except Exception as e:  # the task itself failed (e.g. a worker died)
-                rows = [{"case_index": i, "case_id": cid, **p, "outcome": "failed",
-                         "outcome_reason": f"the task failed: {type(e).__name__}: {e}", "worker": ""}
-                        for i, cid, p in chunk]
-            f.release()
-            for row in rows:
-                take(row)
-            nf = submit()
-            if nf is not None:
-                ac.add(nf)
+    first = [f for f in (submit() for _ in range(window)) if f is not None]
+    ac = as_completed(first)
+    for f in ac:
         if stop["flag"]:
-            client.cancel(list(ac.futures))
-            return True
-        if in_process:  # the GIL's share is told for workers that are threads of this process
-            state["step_cpu"] = step_cpu_s() - step0
-        return False
-    finally:
-        if previous is not None:
-            signal.signal(signal.SIGINT, previous)
+            break
+        chunk = meta.pop(f.key)
+        try:
+            rows = f.result()
+        except Exception as e:  # the task itself failed (e.g. a worker died)
+            rows = _failed_rows(chunk, f"the task failed: {type(e).__name__}: {e}")
+        f.release()
+        for row in rows:
+            take(row)
+        nf = submit()
+        if nf is not None:
+            ac.add(nf)
+    if stop["flag"]:
+        client.cancel(list(ac.futures))
+        return True
+    return False

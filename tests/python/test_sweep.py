@@ -180,6 +180,54 @@ def test_the_cpu_inside_the_fmu_is_part_of_the_cases_cpu(tmp_path, sweep_fmu, va
         assert r.complete and 0.0 < r.step_cpu_s <= cases_cpu <= r.cpu_run_s, (kw, r.step_cpu_s, cases_cpu, r.cpu_run_s)
 
 
+def test_thread_workers_get_one_task_each_and_share_the_cases(tmp_path, sweep_fmu, variables):
+    """On thread workers the scheduler sees one task per worker thread,
+    however many cases (each pulls them from this process's queue), and
+    both threads run cases; the rows are a serial run's."""
+    from distributed import Client, LocalCluster
+    sw = specmod.parse(tomllib.loads(SMALL), variables)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
+            Client(cluster) as c:
+        out = tmp_path / "threads.parquet"
+        r = run_sweep(sw, sweep_fmu, out, client=c, progress=False, cases_per_task=1)
+        tasks = c.run_on_scheduler(lambda dask_scheduler: sorted(
+            k for k in dask_scheduler.task_prefixes if k.startswith("sweep")))
+        # (a prefix's counts are of the states its tasks passed through)
+        processed = c.run_on_scheduler(lambda dask_scheduler: {
+            k: v.state_counts["processing"] for k, v in dask_scheduler.task_prefixes.items()})
+    assert r.complete and r.ok == 10
+    assert tasks == ["sweep-drain"] and processed["sweep-drain"] == 2, (tasks, processed)
+    df = store.read_result(out)
+    assert df["worker"].nunique() == 2
+    serial = tmp_path / "serial.parquet"
+    assert run_sweep(sw, sweep_fmu, serial, serial=True, progress=False).complete
+    pd.testing.assert_frame_equal(rows(out), rows(serial), check_exact=True)
+
+
+def test_a_chunk_whose_task_code_raises_is_failed_rows_not_a_hang(tmp_path, sweep_fmu, variables, monkeypatch):
+    """Beyond a case (which run_cases makes its own failed row): when the
+    code around the cases raises, the chunk's cases are failed rows saying
+    so, the other chunks run, and the sweep ends complete."""
+    from sweep import runner
+    real = runner.run_cases
+
+    def broken(digest, chunk, simulation):
+        if any(p.get("custom_projectile_mass") == 6.8 for _, _, p in chunk):
+            raise RuntimeError("stand-in fault around the cases")
+        return real(digest, chunk, simulation)
+
+    monkeypatch.setattr(runner, "run_cases", broken)
+    sw = specmod.parse(tomllib.loads(ROLLING), variables)
+    out = tmp_path / "broken.parquet"
+    r = run_sweep(sw, sweep_fmu, out, workers=2, cases_per_task=1, progress=False)
+    assert r.complete and r.ok == 2 and r.failed == 3
+    df = store.read_result(out)
+    bad = df["custom_projectile_mass"] == 6.8
+    assert df.loc[bad, "outcome"].tolist() == ["failed"]
+    assert "the task failed: RuntimeError: stand-in fault" in df.loc[bad, "outcome_reason"].iloc[0]
+    assert df.loc[~bad, "outcome"].tolist() == ["completed", "rolled_over", "rolled_over", "completed"]
+
+
 def test_a_case_that_raises_fails_alone_in_its_batch(tmp_path, sweep_fmu, variables, monkeypatch):
     """A case whose run raises (here a stand-in fault in the runner) is a
     failed row naming the exception; the other cases of its task run on and
