@@ -78,7 +78,7 @@ def cmd_run(a) -> int:
     else:
         print(f"sweep '{sw.name}': {r.total} cases, {r.skipped} already done, {r.run} run "
               f"({r.ok} completed, {r.failed} ended early) in {r.wall_s:.1f} s on {where} with {r.workers} "
-              f"worker thread(s); after start-up {r.run_s:.1f} s: {r.rate:.2f} cases/s, "
+              f"worker thread(s); after start-up {r.run_s:.3f} s: {r.rate:.2f} cases/s, "
               f"{r.rate / max(r.workers, 1):.2f} cases/s per worker")
         if r.cpu_run_s:
             print(f"sweep '{sw.name}': process-tree CPU (this process, scheduler, workers): "
