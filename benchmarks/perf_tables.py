@@ -222,11 +222,12 @@ def sweep(quick: bool) -> dict:
     cli = []
     for r in lines_with(out, "sweep-cli workers="):
         w = int(r["workers"])
+        gil = (f"{r['step_ms_per_case']:.2f} ms, {r['gil_held_fraction']:.3f}" if "gil_held_fraction" in r else "")
         cli.append(f"| `python -m sweep run`, {w} worker{'s' if w > 1 else ''} | {r['cases_per_cpu_s']:.1f} | "
                    f"{r['cpu_ms_per_case']:.1f} ms | {r['cases_per_s']:.1f} | {r['fixed_cpu_s']:.2f} s | "
-                   f"{r['process_cpu_s']:.2f} s, {r['process_cases_per_cpu_s']:.1f} | {cmd} |")
+                   f"{r['process_cpu_s']:.2f} s, {r['process_cases_per_cpu_s']:.1f} | {gil} | {cmd} |")
     if not cli:
-        cli.append(f"| (failed) | | | | | | {cmd} |")
+        cli.append(f"| (failed) | | | | | | | {cmd} |")
     speedup = lines_with(out, "sweep-cli speedup_2_over_1=")
     speedup_text = ("Two workers over one, cases per wall second while running: "
                     f"{speedup[0]['speedup_2_over_1']:.2f} x, at a load average of {speedup[0]['load_average']:.2f} "
@@ -236,8 +237,8 @@ def sweep(quick: bool) -> dict:
     if two:
         speedup_text += (f" What bounds it on any load: of the CLI's CPU while running 2 workers, "
                          f"{1 - two[0]['gil_held_fraction']:.3f} is inside fmi2DoStep (ctypes releases the GIL), "
-                         f"{two[0]['gil_held_fraction']:.3f} is the rest, which may hold the GIL; Amdahl's law "
-                         f"bounds two workers at 2/(1 + {two[0]['gil_held_fraction']:.3f}) = "
+                         f"{two[0]['gil_held_fraction']:.3f} is the rest, which may hold the GIL; were all of it "
+                         f"held, Amdahl's law would bound two workers at 2/(1 + {two[0]['gil_held_fraction']:.3f}) = "
                          f"{two[0]['amdahl_2_bound']:.2f} x one.")
     labels = {"stepwise": "5 000 fmi2DoStep of 1 ms, 9 outputs read at each",
               "summary": "3 fmi2DoStep per case, summary outputs read at the end"}
@@ -321,11 +322,14 @@ def sweep_section(quick: bool, t: dict) -> list:
         "whole process tree (the CLI with its scheduler and workers), best of the runs; running the cases is "
         "from the workers holding the FMU to the last row; the fixed CPU is the rest of the whole process "
         "from exec to exit (Python, the imports, the description's check, the cluster, shipping the FMU, "
-        "merging the output, shutting down):",
+        "merging the output, shutting down); the workers are threads of the CLI, one Dask task each, which "
+        "pulls the cases from a queue of the CLI's process; of a case's CPU, the part inside fmi2DoStep "
+        "(ctypes releases the GIL there) and the fraction f of the process's CPU outside it, which may hold "
+        "the GIL:",
         "",
         "| run | cases per CPU second, running the cases | CPU per case | cases/s | fixed CPU "
-        "| whole process: CPU, cases per CPU second | command |",
-        "|---|---|---|---|---|---|---|",
+        "| whole process: CPU, cases per CPU second | in fmi2DoStep per case, f | command |",
+        "|---|---|---|---|---|---|---|---|",
         *t["cli"],
         "",
         t["speedup"],
