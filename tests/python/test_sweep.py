@@ -186,8 +186,8 @@ def test_thread_workers_get_one_task_each_and_share_the_cases(tmp_path, sweep_fm
     both threads run cases; the rows are a serial run's."""
     from distributed import Client, LocalCluster
     sw = specmod.parse(tomllib.loads(SMALL), variables)
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None) as cluster, \
-            Client(cluster) as c:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None,
+                      scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}) as cluster, Client(cluster) as c:
         out = tmp_path / "threads.parquet"
         r = run_sweep(sw, sweep_fmu, out, client=c, progress=False, cases_per_task=1)
         tasks = c.run_on_scheduler(lambda dask_scheduler: sorted(
