@@ -8,10 +8,13 @@ cluster needs neither this source tree nor a shared file system, only the
 third-party packages (workers that are threads of this process get only the
 FMU: the code is here). Each worker process unpacks the FMU once, before the
 cases, and keeps one :class:`~sweep.fmu.CaseRunner` (one FMU instance) per
-worker thread, made on its first case and reset between cases. Cases are
-submitted in chunks (about 4 tasks per worker thread, so that the
-scheduler's cost per task stays off the hot path) through a bounded window
-of in-flight futures, and rows are written as they complete (see store.py).
+worker thread, made on its first case and reset between cases. Workers that
+are threads of this process get one task each (:func:`drain_cases`), which
+pulls the cases a few at a time from a queue of this process and hands the
+rows back through another, so that the scheduler's cost per task, CPU that
+holds the GIL, is paid once per thread; other workers get the cases in
+chunks (about 2 tasks per worker thread) through a bounded window of
+in-flight futures. Rows are written as they complete (see store.py).
 
 The embedded LocalCluster's workers are threads of this process by default:
 the FMU's calls go through ctypes, which releases the GIL, and its instances
@@ -29,6 +32,7 @@ second the sweep runs.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import logging
 import os
 import socket
@@ -129,14 +133,64 @@ def _discard_runner(digest: str) -> None:
             pass
 
 
+#: the work of sweeps whose workers are threads of this process, by token:
+#: (chunks to run, rows run, the sweep's stop flag)
+_WORK: dict = {}
+_TOKENS = itertools.count(1)
+
+
+def drain_cases(digest: str, token: str, simulation: dict) -> int:
+    """The one task of a worker thread of this process: chunks from the
+    sweep's queue, run until it is empty or the sweep stops, each chunk's
+    rows handed back through the other queue. The scheduler sees one task
+    per worker thread however many cases, and the threads balance
+    themselves chunk by chunk."""
+    import queue
+    work, done, halt = _WORK[token]
+    n = 0
+    while not halt.is_set():
+        try:
+            chunk = work.get_nowait()
+        except queue.Empty:
+            break
+        try:
+            rows = run_cases(digest, chunk, simulation)
+        except Exception as e:  # (run_cases makes a raising case its failed row: this is anything else)
+            rows = _failed_rows(chunk, f"the task failed: {type(e).__name__}: {e}")
+        done.put(rows)
+        n += len(chunk)
+    return n
+
+
+def _failed_rows(chunk, reason: str) -> list[dict]:
+    return [{"case_index": i, "case_id": cid, **p, "outcome": "failed", "outcome_reason": reason, "worker": ""}
+            for i, cid, p in chunk]
+
+
+#: tasks per worker thread (TASKS_PER_THREAD) and cases per task at most
+#: (MAX_CASES_PER_TASK) by default: each task costs the event loop of the
+#: embedded cluster (scheduler, worker and client in one) about 3-8 ms of CPU
+#: (measured on the paper grid: 1.3 ms per case at 6 cases a task, 0.65 at
+#: 24), CPU that holds the GIL the worker threads need between their FMU
+#: calls; two tasks per thread still let a thread whose task ended early
+#: take another's second
+TASKS_PER_THREAD, MAX_CASES_PER_TASK = 2, 32
+
+
 def chunk_size(n_cases: int, n_threads: int, simulation: dict, cases_per_task: int | None = None) -> int:
-    """Cases per task: about 4 tasks per worker thread (enough to even out
-    the threads' ends, few enough that the scheduler's cost per task stays
-    off the hot path), at most 32 cases (a task's rows are written when it
-    ends), at least 1; CASES_PER_TASK when given."""
+    """Cases per task: about TASKS_PER_THREAD tasks per worker thread (enough
+    to even out the threads' ends, few enough that the scheduler's cost per
+    task stays off the hot path), at most MAX_CASES_PER_TASK cases (a task's
+    rows are written when it ends), at least 1; CASES_PER_TASK when given."""
     if cases_per_task:
         return cases_per_task
-    return max(1, min(32, -(-n_cases // max(1, 4 * n_threads))))
+    return max(1, min(MAX_CASES_PER_TASK, -(-n_cases // max(1, TASKS_PER_THREAD * n_threads))))
+
+
+def step_cpu_s() -> float:
+    """CPU seconds inside fmi2DoStep so far, over this process's runners."""
+    with _LOCK:
+        return sum(r.step_cpu_s for _, r in _ALL_RUNNERS)
 
 
 def worker_stats() -> dict:
@@ -185,15 +239,17 @@ def make_client(scheduler: str | None = None, workers: int | None = None, proces
 
 def tree_cpu_s() -> float | None:
     """CPU seconds (user + system) of this process and its descendants so far:
-    the living ones' own times and the reaped ones' (their parents' children
-    times). None without psutil."""
+    this process's own to the nanosecond (every thread: ``time.process_time``),
+    the living descendants' own times and the reaped ones' (their parents'
+    children times) to the clock tick. None without psutil."""
     try:
         import psutil
     except ImportError:  # pragma: no cover - psutil comes with distributed
         return None
     me = psutil.Process()
-    total = 0.0
-    for p in [me, *me.children(recursive=True)]:
+    t = me.cpu_times()
+    total = time.process_time() + t.children_user + t.children_system
+    for p in me.children(recursive=True):
         try:
             t = p.cpu_times()
         except psutil.Error:  # ended between the listing and the reading
@@ -259,6 +315,7 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
                 for i, cid, p in todo:
                     take({"case_index": i, "case_id": cid, **p, **runner.run(p, sim)})
             finally:
+                state["step_cpu"] = runner.step_cpu_s
                 runner.close()
         else:
             import dask
@@ -286,13 +343,14 @@ def run_sweep(sweep, fmu_path, output, *, fmt: str | None = None, scheduler: str
     cpu = [state.get(k) for k in ("cpu0", "cpu_run", "cpu_end")]
     cpu_startup = cpu[1] - cpu[0] if None not in cpu[:2] else None
     cpu_run = cpu[2] - cpu[1] if None not in cpu[1:] else None
+    step_cpu = state.get("step_cpu")
     complete = not interrupted and skipped + n_new == len(sweep.cases)
     units = store.column_units(sweep, _variables(fmu_path)) if complete and fmt == "csv" else None
     rows = store.finalize(output, fmt, schema, units) if complete else None
     return Result(total=len(sweep.cases), skipped=skipped, run=n_new, ok=counts["ok"],
                   failed=counts["failed"], wall_s=wall, workers=state["workers"],
                   run_s=run_s, rate=n_new / run_s if run_s > 0 else 0.0, complete=complete,
-                  cpu_startup_s=cpu_startup, cpu_run_s=cpu_run,
+                  cpu_startup_s=cpu_startup, cpu_run_s=cpu_run, step_cpu_s=step_cpu,
                   interrupted=interrupted, rows=rows, output=output, format=fmt)
 
 
@@ -371,19 +429,15 @@ def ship_fmu(client, fmu_path: Path) -> str:
 def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=None):
     import signal
 
-    from distributed import as_completed
-
-    if not workers_in_this_process(client):
+    in_process = workers_in_this_process(client)
+    if not in_process:
         ship_package(client)  # (in this process the code is here: loading the zip would reload it)
     digest = ship_fmu(client, fmu_path)
     client.run(prepare_worker, digest)
     nthreads = sum(client.nthreads().values()) or 1
     state["workers"] = nthreads
     state["t_run"], state["cpu_run"] = time.perf_counter(), tree_cpu_s()  # cluster up, FMU on the workers
-    window = max(4, 2 * nthreads)
-    size = chunk_size(len(todo), nthreads, sim, cases_per_task)
-    pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
-    meta = {}
+    step0 = step_cpu_s() if in_process else None
     stop = {"flag": False}
 
     # Ctrl-C: stop submitting, cancel what is queued, keep what is done; a
@@ -396,6 +450,81 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
             stop["flag"] = True
         previous = signal.signal(signal.SIGINT, on_sigint)
 
+    try:
+        if in_process:
+            interrupted = _run_in_process(client, digest, todo, sim, take, stop, nthreads, cases_per_task)
+        else:
+            interrupted = _run_tasks(client, digest, todo, sim, take, stop, nthreads, cases_per_task)
+        if in_process and not interrupted:  # the GIL's share is told for workers that are threads of this process
+            state["step_cpu"] = step_cpu_s() - step0
+        return interrupted
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+
+
+#: cases per pull from an in-process sweep's queue by default: at most
+#: PULL_CASES, about 8 pulls per thread (a pull costs no scheduler's work)
+PULL_CASES = 4
+
+
+def _run_in_process(client, digest, todo, sim, take, stop, nthreads, cases_per_task=None) -> bool:
+    """Workers that are threads of this process: one drain_cases task per
+    worker thread (pinned to its worker), the chunks and their rows through
+    two queues of this process, the scheduler off the cases' path."""
+    import queue
+    size = cases_per_task or max(1, min(PULL_CASES, -(-len(todo) // (8 * nthreads))))
+    chunks = [todo[i:i + size] for i in range(0, len(todo), size)]
+    work, done, halt = queue.SimpleQueue(), queue.SimpleQueue(), threading.Event()
+    for c in chunks:
+        work.put(c)
+    token = f"{os.getpid()}-{next(_TOKENS)}"
+    _WORK[token] = (work, done, halt)
+    futures = [client.submit(drain_cases, digest, token, sim, key=f"sweep-drain-{token}-{j}",
+                             workers=[addr], allow_other_workers=False, pure=False)
+               for j, addr in enumerate(a for a, n in client.nthreads().items() for _ in range(n))]
+    remaining = len(todo)
+    try:
+        while remaining and not stop["flag"]:
+            try:
+                rows = done.get(timeout=0.2)
+            except queue.Empty:
+                if all(f.done() for f in futures) and done.empty():
+                    break  # every drain ended with chunks left: its task failed before a chunk
+                continue
+            for row in rows:
+                take(row)
+            remaining -= len(rows)
+        if stop["flag"]:
+            halt.set()  # the threads end after their chunk in hand; its rows are dropped
+            client.cancel(futures)
+            return True
+        if remaining:
+            errors = [f.exception() for f in futures if f.status == "error"]
+            reason = f"the task failed: {type(errors[0]).__name__}: {errors[0]}" if errors else "the task ended"
+            while True:
+                try:
+                    chunk = work.get_nowait()
+                except queue.Empty:
+                    break
+                for row in _failed_rows(chunk, reason):
+                    take(row)
+        return False
+    finally:
+        halt.set()
+        _WORK.pop(token, None)
+
+
+def _run_tasks(client, digest, todo, sim, take, stop, nthreads, cases_per_task=None) -> bool:
+    """Workers elsewhere: chunks of about TASKS_PER_THREAD tasks per worker
+    thread through a bounded window of in-flight futures."""
+    from distributed import as_completed
+
+    window = max(4, 2 * nthreads)
+    size = chunk_size(len(todo), nthreads, sim, cases_per_task)
+    pending = iter([todo[i:i + size] for i in range(0, len(todo), size)])
+    meta = {}
+
     def submit():
         chunk = None if stop["flag"] else next(pending, None)
         if chunk is None:
@@ -404,29 +533,23 @@ def _run_dask(client, fmu_path: Path, todo, sim, take, state, cases_per_task=Non
         meta[f.key] = chunk
         return f
 
-    try:
-        first = [f for f in (submit() for _ in range(window)) if f is not None]
-        ac = as_completed(first)
-        for f in ac:
-            if stop["flag"]:
-                break
-            chunk = meta.pop(f.key)
-            try:
-                rows = f.result()
-            except Exception as e:  # the task itself failed (e.g. a worker died)
-                rows = [{"case_index": i, "case_id": cid, **p, "outcome": "failed",
-                         "outcome_reason": f"the task failed: {type(e).__name__}: {e}", "worker": ""}
-                        for i, cid, p in chunk]
-            f.release()
-            for row in rows:
-                take(row)
-            nf = submit()
-            if nf is not None:
-                ac.add(nf)
+    first = [f for f in (submit() for _ in range(window)) if f is not None]
+    ac = as_completed(first)
+    for f in ac:
         if stop["flag"]:
-            client.cancel(list(ac.futures))
-            return True
-        return False
-    finally:
-        if previous is not None:
-            signal.signal(signal.SIGINT, previous)
+            break
+        chunk = meta.pop(f.key)
+        try:
+            rows = f.result()
+        except Exception as e:  # the task itself failed (e.g. a worker died)
+            rows = _failed_rows(chunk, f"the task failed: {type(e).__name__}: {e}")
+        f.release()
+        for row in rows:
+            take(row)
+        nf = submit()
+        if nf is not None:
+            ac.add(nf)
+    if stop["flag"]:
+        client.cancel(list(ac.futures))
+        return True
+    return False
