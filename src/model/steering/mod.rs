@@ -33,6 +33,7 @@ mod params;
 mod solver;
 
 pub use params::{steering_param, SteeringJacobian, SteeringParams};
+pub use solver::Ros2Gamma;
 
 use crate::model::fastmath::{Libm, Math};
 use equations::{aux_with, rhs, Aux, Derived};
@@ -234,7 +235,8 @@ impl Steering {
     /// the steering's Jacobian at its state with the aligning moment
     /// `aligning0_nm` of the step's start, k1 = (I - gamma h J)^-1 f(x0)
     /// into `stage`, and the road-wheel angle of the second stage's
-    /// argument x0 + h k1, rad. At an exact fixed point (zero input and
+    /// argument x0 + h k1, rad, by the gamma `stage` was made for
+    /// ([`CoupledStage::storage_with`]). At an exact fixed point (zero input and
     /// moment, `is_fixed_point`) k1 is zero and the matrix is left to
     /// [`Steering::coupled_end`], which needs it only if the second stage
     /// moves the state.
@@ -449,11 +451,17 @@ pub struct CoupledStage {
 }
 
 impl CoupledStage {
-    /// Storage for [`Steering::coupled_begin`] to fill.
+    /// Storage for [`Steering::coupled_begin`] to fill, gamma = 1 + 1/sqrt(2).
     #[inline(always)]
     pub fn storage() -> Self {
+        Self::storage_with(Ros2Gamma::Upper)
+    }
+
+    /// [`CoupledStage::storage`] for a ROS2 step with `gamma`.
+    #[inline(always)]
+    pub fn storage_with(gamma: Ros2Gamma) -> Self {
         CoupledStage {
-            matrix: Ros2Matrix::storage_for_one_step(),
+            matrix: Ros2Matrix::storage_for_one_step(gamma),
             k1: [0.0; N],
             h: 0.0,
             input: 0.0,

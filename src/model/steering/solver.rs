@@ -12,8 +12,33 @@ use crate::model::all_finite;
 use crate::model::fastmath::Math;
 use crate::model::lanes::F64x4;
 
-/// ROS2 parameter gamma = 1 + 1/sqrt(2) (L-stable choice).
-const GAMMA: f64 = 1.0 + std::f64::consts::FRAC_1_SQRT_2;
+/// ROS2's parameter gamma. The stability function is R(z) = (1 + (1 - 2
+/// gamma) z + c z^2) / (1 - gamma z)^2 with c = gamma^2 - 2 gamma + 1/2:
+/// L-stable (A-stable for gamma >= 1/4, and R(-inf) = 0) at both roots of
+/// c, 1 +- 1/sqrt(2); the method is of order two at any gamma and any W.
+/// The roots differ in the error constant, R(z) - e^z = (3 gamma^2 -
+/// 2 gamma^3 - 1/6) z^3 + O(z^4): -1.374 at the upper root, 0.0404 at the
+/// lower, 34 times smaller (tests).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ros2Gamma {
+    /// 1 + 1/sqrt(2), the value of Verwer, Spee, Blom & Hundsdorfer (1999):
+    /// the substeps of [`super::Steering::advance`] and the coupled steps
+    /// other than the default.
+    Upper,
+    /// 1 - 1/sqrt(2): the default coupled step's (docs/model.md).
+    Lower,
+}
+
+impl Ros2Gamma {
+    /// gamma.
+    #[inline(always)]
+    pub const fn value(self) -> f64 {
+        match self {
+            Ros2Gamma::Upper => 1.0 + std::f64::consts::FRAC_1_SQRT_2,
+            Ros2Gamma::Lower => 1.0 - std::f64::consts::FRAC_1_SQRT_2,
+        }
+    }
+}
 
 /// Exact (power-of-two) scaling of the states inside the linear solve, so that
 /// the pressure rows/columns (1e6 Pa) and the angle rows (1e-2 rad) have
@@ -492,11 +517,12 @@ pub(super) fn scaled_solve(lu: &[[f64; N]; N], perm: &[usize; N], b: &[f64; N]) 
 }
 
 /// The factorised iteration matrix I - gamma h J of ROS2 at the state where
-/// the Jacobian J was evaluated, and the substep h it was built for.
+/// the Jacobian J was evaluated, the substep h it was built for and gamma.
 pub(super) struct Ros2Matrix {
     factors: Factors,
     h: f64,
     solves: Solves,
+    gamma: Ros2Gamma,
 }
 
 impl Ros2Matrix {
@@ -508,17 +534,19 @@ impl Ros2Matrix {
             factors: Factors::Reduced(ReducedInverse::ZERO),
             h: 0.0,
             solves: Solves::Many,
+            gamma: Ros2Gamma::Upper,
         }
     }
 
     /// [`Ros2Matrix::storage`] for a matrix that solves twice (one ROS2
-    /// step, the coupled step's).
+    /// step, the coupled step's) with `gamma`.
     #[inline(always)]
-    pub(super) fn storage_for_one_step() -> Self {
+    pub(super) fn storage_for_one_step(gamma: Ros2Gamma) -> Self {
         Ros2Matrix {
             factors: Factors::ReducedLu(ReducedLu::ZERO),
             h: 0.0,
             solves: Solves::Two,
+            gamma,
         }
     }
 
@@ -529,8 +557,8 @@ impl Ros2Matrix {
     }
 }
 
-/// Evaluates f and the Jacobian at `x` and factorises I - gamma h J into
-/// `w`: the matrix every ROS2 substep of one advance reuses (see
+/// Evaluates f and the Jacobian at `x` and factorises I - gamma h J (the
+/// gamma `w` was made for) into `w`: the matrix every ROS2 substep of one advance reuses (see
 /// [`ros2_step`]). Returns f(x), or None if the matrix is singular.
 #[inline(always)]
 pub(super) fn ros2_matrix<M: Math>(
@@ -545,13 +573,13 @@ pub(super) fn ros2_matrix<M: Math>(
     let mut j = [[0.0; N]; N];
     let (f0, _) = rhs_with::<M, true>(p, d, x, theta_sw, t_align, &mut j);
     w.h = h;
-    into_iteration_matrix(&mut j, GAMMA * h);
+    into_iteration_matrix(&mut j, w.gamma.value() * h);
     w.factors.factor_into::<M>(&mut j, w.solves).then_some(f0)
 }
 
 /// One step of the L-stable second-order Rosenbrock method ROS2:
 /// (I - gamma h W) k1 = f(x), (I - gamma h W) k2 = f(x + h k1) - 2 k1,
-/// x' = x + h (3/2 k1 + 1/2 k2), gamma = 1 + 1/sqrt(2), with `f0` = f(x),
+/// x' = x + h (3/2 k1 + 1/2 k2), gamma of [`Ros2Gamma`], with `f0` = f(x),
 /// W the Jacobian at the start of the advance and h its substep (`lu`). ROS2 is a
 /// W-method: of order 2 with any W in place of the Jacobian at x (Verwer et
 /// al. 1999), so the substeps after the first reuse the first one's

@@ -133,14 +133,17 @@ fn the_coupled_step_skips_only_what_the_full_stages_would_return() {
     let c = SteeringConstants::new(&p);
     let d = Derived::new(&p);
     let h = 1e-3;
-    for aligning_end in [0.0, 3.0, -250.0] {
+    for (gamma, aligning_end) in [Ros2Gamma::Upper, Ros2Gamma::Lower]
+        .into_iter()
+        .flat_map(|g| [0.0, 3.0, -250.0].map(|a| (g, a)))
+    {
         let rest = Steering::new(&p);
         let mut coupled = rest.clone();
-        let mut stage = CoupledStage::storage();
+        let mut stage = CoupledStage::storage_with(gamma);
         let angle = coupled.coupled_begin::<Fast>(&p, &c, h, 0.0, 0.0, &mut stage);
         coupled.coupled_end::<Fast>(&p, &c, &mut stage, aligning_end);
 
-        let mut m = Ros2Matrix::storage_for_one_step();
+        let mut m = Ros2Matrix::storage_for_one_step(gamma);
         let f0 = ros2_matrix::<Fast>(&mut m, &p, &d, &rest.x, h, 0.0, 0.0).expect("regular");
         let k1 = m.solve(&f0);
         assert_eq!(angle.to_bits(), (rest.x[DE] + h * k1[DE]).to_bits());
@@ -153,7 +156,7 @@ fn the_coupled_step_skips_only_what_the_full_stages_would_return() {
         assert_eq!(
             bits(&coupled),
             bits(&full),
-            "aligning moment {aligning_end}"
+            "{gamma:?}, aligning moment {aligning_end}"
         );
         assert_eq!(aligning_end == 0.0, bits(&coupled) == bits(&rest));
     }

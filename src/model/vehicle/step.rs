@@ -13,7 +13,7 @@ use crate::model::all_finite;
 use crate::model::fastmath::Math;
 use crate::model::gun::FiringState;
 use crate::model::rollover::TipEdge;
-use crate::model::steering::{CoupledStage, Steering};
+use crate::model::steering::{CoupledStage, Ros2Gamma, Steering};
 
 impl Vehicle {
     /// Advances to `t_end_s` with internal fixed steps of `params.sim.step_s`,
@@ -284,7 +284,7 @@ impl Vehicle {
         // Borrowed, not copied: the steering and the stages touch other fields.
         let x0 = &self.x;
         let mut k = [State::zeros(); S];
-        let mut stage = CoupledStage::storage();
+        let mut stage = CoupledStage::storage_with(rk.steering_gamma);
         let angle_end = {
             let evaluated;
             let w0 = match self.tyres_now.at(angle0) {
@@ -479,6 +479,8 @@ struct ExplicitRk<const S: usize> {
     c: [f64; S],
     a: [[f64; S]; S],
     b: [f64; S],
+    /// The gamma of the steering's ROS2 step beside it.
+    steering_gamma: Ros2Gamma,
 }
 
 /// Heun's explicit trapezoidal rule: stability interval [-2, 0].
@@ -486,6 +488,7 @@ const HEUN: ExplicitRk<2> = ExplicitRk {
     c: [0.0, 1.0],
     a: [[0.0; 2], [1.0, 0.0]],
     b: [0.5, 0.5],
+    steering_gamma: Ros2Gamma::Upper,
 };
 
 /// Kutta's third-order method (Hairer, Norsett, Wanner, Solving ODEs I,
@@ -494,6 +497,7 @@ const KUTTA3: ExplicitRk<3> = ExplicitRk {
     c: [0.0, 0.5, 1.0],
     a: [[0.0; 3], [0.5, 0.0, 0.0], [-1.0, 2.0, 0.0]],
     b: [1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0],
+    steering_gamma: Ros2Gamma::Upper,
 };
 
 /// Three stages of second order (c = 0, 1/2, 1; the third stage at
@@ -506,6 +510,7 @@ const WIDE_RK2: ExplicitRk<3> = ExplicitRk {
     c: [0.0, 0.5, 1.0],
     a: [[0.0; 3], [0.5, 0.0, 0.0], [0.5, 0.5, 0.0]],
     b: [0.25, 0.5, 0.25],
+    steering_gamma: Ros2Gamma::Lower,
 };
 
 /// The classical fourth-order method: stability interval [-2.79, 0].
@@ -518,4 +523,5 @@ const RK4: ExplicitRk<4> = ExplicitRk {
         [0.0, 0.0, 1.0, 0.0],
     ],
     b: [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0],
+    steering_gamma: Ros2Gamma::Upper,
 };
