@@ -312,9 +312,11 @@ fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first()
     // reference); halving the step divides the coupled scheme's (the
     // default, three-stage RK2 + ROS2) error by about 4 (second order) and the
     // split scheme's by about 2 (the aligning moment and the road-wheel
-    // angle held over the step are first-order errors). Measured: coupled
-    // 2.2e-4 / 5.6e-5 of the yaw rate's peak at 1 / 0.5 ms, split 4.6e-3 /
-    // 2.3e-3 (docs/performance.md, benchmarks/work_precision.py).
+    // angle held over the step are first-order errors). The coupled
+    // default is within issue 27's 1e-4 of peak at 1 ms in each signal.
+    // Measured: coupled 2.7e-5 / 6.5e-6 of the yaw rate's peak at 1 /
+    // 0.5 ms, split 4.6e-3 / 2.3e-3 (docs/performance.md,
+    // benchmarks/work_precision.py).
     let run = |integrator, step_s: f64, substep_s: f64| {
         step_steer(|p| {
             p.sim.integrator = integrator;
@@ -344,6 +346,7 @@ fn the_coupled_integrator_converges_at_second_order_and_the_split_one_at_first()
             split[1][j]
         );
         assert!(coupled[0][j] * 5.0 < split[0][j], "signal {j}");
+        assert!(coupled[0][j] < 1e-4, "signal {j}: {:e}", coupled[0][j]);
     }
     // The split scheme at 1/16 ms is within its own first-order error of
     // the coupled reference: the same solution.

@@ -594,3 +594,139 @@ fn the_aux_quantities_alone_are_those_of_the_right_hand_side() {
         assert_eq!(aux_with::<Fast>(&p, &d, &st.x), fast);
     }
 }
+
+/// One coupled ROS2 step of `h` from `st` with the input and the aligning
+/// moment held (the steering's part of the vehicle's coupled step) by
+/// `gamma`.
+fn coupled_step(
+    p: &SteeringParams,
+    st: &Steering,
+    gamma: Ros2Gamma,
+    h: f64,
+    input: f64,
+    aligning_nm: f64,
+) -> Steering {
+    use crate::model::fastmath::Fast;
+    let c = SteeringConstants::new(p);
+    let mut s = st.clone();
+    let mut stage = CoupledStage::storage_with(gamma);
+    s.coupled_begin::<Fast>(p, &c, h, input, aligning_nm, &mut stage);
+    s.coupled_end::<Fast>(p, &c, &mut stage, aligning_nm);
+    s
+}
+
+#[test]
+fn the_coupled_steering_step_is_third_order_locally_and_the_lower_gamma_is_the_closer() {
+    // From a state in the middle of a 400 deg/s steer against an aligning
+    // moment, the wheel then held 0.4 deg further (the next communication
+    // step's input, as an importer holds it): one ROS2 step of h against
+    // the same ODE integrated by ROS2 at 1/4096 of the step (second order
+    // there: its error is about 4096^2 times below the step's). ROS2's
+    // local error is O(h^3): halving h divides it by 8 once h resolves the
+    // modes the step excites, and by the error constants (ROS2's on
+    // y' = lambda y: -1.374 at gamma = 1 + 1/sqrt(2), 0.0404 at 1 - 1/sqrt(2))
+    // the lower root is the closer. Errors as fractions of the road-wheel
+    // angle's change over the 1 ms step.
+    let p = SteeringParams::default();
+    let rate = 400f64.to_radians();
+    let mut st = Steering::new(&p);
+    let aligning = |t: f64| -150.0 * (t / 0.1).min(1.0);
+    run(&p, &mut st, 0.0, 1e-3, 0.1, &|t| rate * t, &aligning, 1e-3);
+    let input = rate * 0.1 + 0.4f64.to_radians();
+    let moment = aligning(0.1);
+    let exact = |h: f64| {
+        let mut fine = st.clone();
+        let fine_p = SteeringParams {
+            max_substep_s: h / 4096.0,
+            ..p
+        };
+        fine.advance(&fine_p, h, input, moment);
+        fine.road_wheel_angle_rad()
+    };
+    let scale = (exact(1e-3) - st.road_wheel_angle_rad()).abs();
+    let steps = [1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5];
+    let errors = |gamma| {
+        steps.map(|h| {
+            let one = coupled_step(&p, &st, gamma, h, input, moment);
+            (one.road_wheel_angle_rad() - exact(h)).abs() / scale
+        })
+    };
+    let upper = errors(Ros2Gamma::Upper);
+    let lower = errors(Ros2Gamma::Lower);
+    eprintln!("local error of the road-wheel angle, of its change over 1 ms, at h = {steps:?}: gamma = 1 + 1/sqrt(2) {upper:?}, 1 - 1/sqrt(2) {lower:?}");
+    // The default's root is in the asymptotic range from 0.25 ms down.
+    for pair in lower[2..].windows(2) {
+        let ratio = pair[0] / pair[1];
+        assert!((6.5..9.5).contains(&ratio), "lower root: {lower:?}");
+    }
+    // Where both are, the errors' ratio tends to the error constants'
+    // (-1.374 / 0.0404 = 34).
+    let constant = |g: Ros2Gamma| {
+        let g = g.value();
+        3.0 * g * g - 2.0 * g * g * g - 1.0 / 6.0
+    };
+    let constants = (constant(Ros2Gamma::Upper) / constant(Ros2Gamma::Lower)).abs();
+    let ratio = upper[5] / lower[5];
+    assert!(
+        (0.7 * constants..1.3 * constants).contains(&ratio),
+        "{ratio} against {constants}"
+    );
+    // At the vehicle's 1 ms step and at every step tried.
+    for (u, l) in upper.iter().zip(&lower) {
+        assert!(l * 10.0 < *u, "{upper:?} {lower:?}");
+    }
+}
+
+#[test]
+fn ros2_is_l_stable_and_second_order_at_both_gammas() {
+    // ROS2's stages on y' = lambda y with W = lambda (z = h lambda):
+    // k1 = lambda y / (1 - gamma z), k2 = (lambda (y + h k1) - 2 k1) /
+    // (1 - gamma z), y1 = y + h (3/2 k1 + 1/2 k2) = R(z) y, in complex
+    // arithmetic written out.
+    type C = (f64, f64);
+    let mul = |a: C, b: C| (a.0 * b.0 - a.1 * b.1, a.0 * b.1 + a.1 * b.0);
+    let div = |a: C, b: C| {
+        let d = b.0 * b.0 + b.1 * b.1;
+        ((a.0 * b.0 + a.1 * b.1) / d, (a.1 * b.0 - a.0 * b.1) / d)
+    };
+    let stability = |gamma: f64, z: C| -> C {
+        let w = (1.0 - gamma * z.0, -gamma * z.1);
+        let k1 = div(z, w); // h k1 for y = 1
+        let y2 = (1.0 + k1.0, k1.1);
+        let f2 = mul(z, y2);
+        let k2 = div((f2.0 - 2.0 * k1.0, f2.1 - 2.0 * k1.1), w);
+        (1.0 + 1.5 * k1.0 + 0.5 * k2.0, 1.5 * k1.1 + 0.5 * k2.1)
+    };
+    let abs = |a: C| a.0.hypot(a.1);
+    for gamma in [Ros2Gamma::Upper, Ros2Gamma::Lower] {
+        let g = gamma.value();
+        // L-stability: |R| <= 1 on the left half-plane (its boundary, the
+        // imaginary axis, and a grid inside it), R(z) -> 0 as z -> -inf.
+        for k in 0..=400 {
+            let y = 10f64.powf(-3.0 + 12.0 * k as f64 / 400.0);
+            assert!(
+                abs(stability(g, (0.0, y))) <= 1.0 + 1e-12,
+                "{gamma:?} at {y}i"
+            );
+            for x in [-1e-3, -0.1, -1.0, -10.0, -1e3, -1e6] {
+                assert!(abs(stability(g, (x, y))) <= 1.0, "{gamma:?} at {x} + {y}i");
+            }
+        }
+        assert!(abs(stability(g, (-1e12, 0.0))) < 1e-11, "{gamma:?}");
+        // Order two with the error constant of the solver's comment:
+        // (R(z) - e^z) / z^3 -> 3 gamma^2 - 2 gamma^3 - 1/6.
+        let constant = 3.0 * g * g - 2.0 * g * g * g - 1.0 / 6.0;
+        for z in [-1e-2, 1e-2] {
+            let e = (stability(g, (z, 0.0)).0 - z.exp()) / (z * z * z);
+            assert!(
+                (e - constant).abs() < 0.05 * constant.abs(),
+                "{gamma:?}: {e} at {z}"
+            );
+        }
+    }
+    // Which is why the coupled default takes the lower root.
+    let lower = Ros2Gamma::Lower.value();
+    let upper = Ros2Gamma::Upper.value();
+    let constant = |g: f64| 3.0 * g * g - 2.0 * g * g * g - 1.0 / 6.0;
+    assert!(constant(upper).abs() > 30.0 * constant(lower).abs());
+}
