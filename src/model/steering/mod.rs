@@ -26,7 +26,10 @@
 //! 1999) with the analytic Jacobian, one factorisation of the 11 x 11
 //! iteration matrix per advance shared by its substeps of at most
 //! [`SteeringParams::max_substep_s`] (on the fast path through the reduced
-//! 7 x 7 system's explicit inverse). Allocation-free.
+//! 7 x 7 system's explicit inverse), gamma = 1 + 1/sqrt(2); the vehicle's
+//! coupled step takes one ROS2 step per vehicle step
+//! ([`Steering::coupled_begin`]) with the gamma of its method
+//! ([`Ros2Gamma`]: the default's is 1 - 1/sqrt(2)). Allocation-free.
 
 mod equations;
 mod params;

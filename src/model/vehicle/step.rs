@@ -257,8 +257,9 @@ impl Vehicle {
     }
 
     /// The coupled integrators ([`Integrator::CoupledWideRk2`] and the
-    /// others): one ROS2 step of the steering, W = diag(J_steering, 0)
-    /// over all states, stage 1 at the state (the tyres of the last step's
+    /// others): one ROS2 step of the steering (gamma of `rk`: 1 - 1/sqrt(2)
+    /// for the default, whose error constant is 34 times smaller, else
+    /// 1 + 1/sqrt(2)), W = diag(J_steering, 0) over all states, stage 1 at the state (the tyres of the last step's
     /// end, the same evaluation) with the steering's
     /// k1 = (I - gamma h J)^-1 f(x0) at the aligning moment there; the
     /// vehicle by the explicit Runge-Kutta method `rk` (its last stage at
