@@ -85,6 +85,29 @@ impl Derived {
         )
     }
 
+    /// Tyre deflections at state `x` on `ground`, m (+ compressed), and
+    /// their rates, m/s: the switching functions of the tyres' contact
+    /// (events.rs).
+    pub(super) fn tyre_deflections_and_rates(
+        &self,
+        x: &State,
+        ground: &Ground,
+    ) -> ([f64; 4], [f64; 4]) {
+        let (wheel_z_m, wheel_z_rate_m_s) = (four(x, idx::WHEEL_Z), four(x, idx::WHEEL_Z_RATE));
+        let (axles, axle_rate) = ride::axle_rolls(&self.ride, wheel_z_m, wheel_z_rate_m_s);
+        let deflection =
+            ride::tyre_deflections_m(&self.ride, &axles, &ground.hub_above_road_m(wheel_z_m));
+        let hub_rate = ground.hub_above_road_rate_m_s(wheel_z_rate_m_s);
+        let rate = std::array::from_fn(|i| {
+            axles[i / 2].tyre_deflection_rate_m_s(
+                hub_rate[i],
+                axle_rate[i / 2],
+                self.ride.hub_height_m,
+            )
+        });
+        (deflection, rate)
+    }
+
     /// [`Derived::stability_with`] by the functions of `p.sim.evaluation`,
     /// as the step computes it.
     pub(super) fn stability(&self, p: &VehicleParams, x: &State, ground: &Ground) -> Stability {

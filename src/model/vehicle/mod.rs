@@ -27,6 +27,7 @@ mod derivative;
 mod derived;
 mod error;
 mod evaluation;
+mod events;
 pub mod inputs;
 pub mod outputs;
 mod params;

@@ -139,17 +139,28 @@ impl Vehicle {
             self.ground = inputs.ground();
             self.tyres_now.valid = false;
         }
-        let stepped = match self.params.sim.integrator {
+        // Split at the touchdowns within it (events.rs).
+        let stepped = self.step_locating_events::<M>(dt_s, inputs);
+        if stepped.is_err() {
+            self.ground = saved_ground;
+        }
+        stepped
+    }
+
+    /// One step of `dt_s` by the scheme of `sim.integrator`, whole.
+    #[inline(always)]
+    pub(super) fn step_scheme<M: Math>(
+        &mut self,
+        dt_s: f64,
+        inputs: &Inputs,
+    ) -> Result<(), StepError> {
+        match self.params.sim.integrator {
             Integrator::Split => self.step_split::<M>(dt_s, inputs),
             Integrator::CoupledHeun => self.step_coupled_rk::<M, 2>(dt_s, inputs, &HEUN),
             Integrator::CoupledRk3 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &KUTTA3),
             Integrator::CoupledWideRk2 => self.step_coupled_rk::<M, 3>(dt_s, inputs, &WIDE_RK2),
             Integrator::CoupledRk4 => self.step_coupled_rk::<M, 4>(dt_s, inputs, &RK4),
-        };
-        if stepped.is_err() {
-            self.ground = saved_ground;
         }
-        stepped
     }
 
     /// The front tyres' moments about the steering axes, N m: their

@@ -1,0 +1,270 @@
+//! Touchdowns located within the step: a tyre's normal force (eqs. 4-5
+//! with the ride limits, [`LimitParams::tyre_normal_force_from_rest_n`])
+//! jumps from zero to c d' when the tyre's deflection d crosses zero
+//! upwards, and every fixed-step scheme is first order through a jump of
+//! its right-hand side (Hairer, Norsett, Wanner, Solving ODEs I, section
+//! II.6). The other switches of the right-hand side are kinks (the force
+//! continuous, its slope not): the lift-off (the clamp at zero has already
+//! taken the force to zero), the clamp's onset, the rim, the travel stops;
+//! a kink costs a local error of O(h^2) once, which keeps the method second
+//! order, so only touchdowns are located.
+//!
+//! Detection is free on the common step: a touchdown needs a tyre off the
+//! road at the step's start, where the loads of the last step's end are at
+//! hand; only then is the step tried with a copy of the vehicle kept. A
+//! deflection that went from <= 0 to > 0 over the trial step is located on
+//! the cubic Hermite interpolant of d from its values and rates at both
+//! ends (the approach of Shampine and Thompson, "Event location for
+//! ordinary differential equations", Comput. Math. Appl. 39, 2000: locate
+//! the root of the switching function on the step's interpolant), its first
+//! root by sampling and bisection. The step is then redone as three steps
+//! of the same scheme: to t_e - delta, across the event (2 delta), and from
+//! t_e + delta to the step's end. The first and the last evaluate every
+//! stage on one side of the switch; delta is as large as the stages'
+//! predicted deflections can be off (h^2 |d''| against the touchdown speed
+//! d'), so it shrinks as h^2 and the short step across the event, first
+//! order over its own length, costs O(h^2): the scheme stays second order.
+//! The outer steps locate again (recursion, at most [`MAX_SPLITS`] deep),
+//! which refines a location the interpolant missed and handles a second
+//! wheel's touchdown in the same step; past that depth a step is taken
+//! unsplit.
+//!
+//! [`LimitParams::tyre_normal_force_from_rest_n`]: crate::model::rollover::LimitParams::tyre_normal_force_from_rest_n
+
+use super::{Inputs, StepError, Vehicle};
+use crate::model::fastmath::Math;
+
+/// How deep one internal step may be split (each level splits in three):
+/// beyond it the step is taken unsplit, first order through its event.
+pub(super) const MAX_SPLITS: u32 = 3;
+
+/// The width each side of a located touchdown, as a fraction of the step,
+/// is capped at: a grazing touchdown (d' near zero) asks for a wide bracket
+/// but its jump c d' is small.
+const MAX_HALF_BRACKET: f64 = 0.1;
+
+/// The least half-width, as a fraction of the step: the located time and
+/// the predicted deflections carry rounding, and a step of zero length
+/// would have no mean recoil force.
+const MIN_HALF_BRACKET: f64 = 1e-6;
+
+impl Vehicle {
+    /// One step of `dt_s` by the scheme of `sim.integrator`, split at the
+    /// touchdowns within it. Without a tyre off the road at the start it is
+    /// the scheme's step itself, bit for bit.
+    #[inline(always)]
+    pub(super) fn step_locating_events<M: Math>(
+        &mut self,
+        dt_s: f64,
+        inputs: &Inputs,
+    ) -> Result<(), StepError> {
+        // A tyre on the road carries a positive load; a deflection <= 0
+        // carries none (the clamp may also zero a compressed tyre's).
+        if self.tyres_now.valid && self.tyres_now.wheels.normal_load_n.iter().all(|&f| f > 0.0) {
+            return self.step_scheme::<M>(dt_s, inputs);
+        }
+        self.step_split_at_touchdowns::<M>(dt_s, inputs, MAX_SPLITS)
+    }
+
+    /// The step tried whole, then, at a touchdown within it, redone in
+    /// three around it; `splits_left` bounds the recursion. On an error the
+    /// vehicle is left at the step's start (the tip-over time, if one, kept).
+    #[inline(never)]
+    fn step_split_at_touchdowns<M: Math>(
+        &mut self,
+        dt_s: f64,
+        inputs: &Inputs,
+        splits_left: u32,
+    ) -> Result<(), StepError> {
+        let (d0, rate0) = self
+            .derived
+            .tyre_deflections_and_rates(&self.x, &self.ground);
+        if splits_left == 0 || d0.iter().all(|&d| d > 0.0) {
+            return self.step_scheme::<M>(dt_s, inputs);
+        }
+        let before = self.clone();
+        self.step_scheme::<M>(dt_s, inputs)?;
+        let (d1, rate1) = self
+            .derived
+            .tyre_deflections_and_rates(&self.x, &self.ground);
+        let Some(event) = earliest_touchdown(&d0, &rate0, &d1, &rate1, dt_s) else {
+            return Ok(());
+        };
+        *self = before.clone();
+        let split = self.steps_around::<M>(&event, dt_s, inputs, splits_left - 1);
+        match split {
+            Ok(()) => {
+                // The clock of the unsplit step, not the sum of three.
+                self.time_s = before.time_s + dt_s;
+                Ok(())
+            }
+            Err(e) => {
+                let tip_over_time_s = self.tip_over_time_s;
+                *self = before;
+                self.tip_over_time_s = tip_over_time_s;
+                Err(e)
+            }
+        }
+    }
+
+    /// The three steps around a touchdown at `event` within a step of
+    /// `dt_s`: those before and after it may split again.
+    fn steps_around<M: Math>(
+        &mut self,
+        event: &Touchdown,
+        dt_s: f64,
+        inputs: &Inputs,
+        splits_left: u32,
+    ) -> Result<(), StepError> {
+        let t_event_s = event.fraction * dt_s;
+        let half_s = event.half_bracket * dt_s;
+        // Substeps shorter than float noise of the step are merged into the
+        // one across the event.
+        let noise_s = 1e-9 * dt_s;
+        let mut a = t_event_s - half_s;
+        if a < noise_s {
+            a = 0.0;
+        }
+        let mut b = t_event_s + half_s;
+        if b > dt_s - noise_s {
+            b = dt_s;
+        }
+        if a > 0.0 {
+            self.step_split_at_touchdowns::<M>(a, inputs, splits_left)?;
+        }
+        self.step_scheme::<M>(b - a, inputs)?;
+        if b < dt_s {
+            self.step_split_at_touchdowns::<M>(dt_s - b, inputs, splits_left)?;
+        }
+        Ok(())
+    }
+}
+
+/// A located touchdown: where in the step, and the half-width of the step
+/// across it, both as fractions of the step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Touchdown {
+    pub(super) fraction: f64,
+    pub(super) half_bracket: f64,
+}
+
+/// The cubic Hermite interpolant on [0, 1] of a function with values `v0`,
+/// `v1` and slopes (per unit of s) `m0`, `m1` at its ends: value, first and
+/// second derivatives in s at `s`.
+fn hermite(v0: f64, m0: f64, v1: f64, m1: f64, s: f64) -> (f64, f64, f64) {
+    let s2 = s * s;
+    let s3 = s2 * s;
+    let value = (2.0 * s3 - 3.0 * s2 + 1.0) * v0
+        + (s3 - 2.0 * s2 + s) * m0
+        + (3.0 * s2 - 2.0 * s3) * v1
+        + (s3 - s2) * m1;
+    let slope = (6.0 * s2 - 6.0 * s) * (v0 - v1)
+        + (3.0 * s2 - 4.0 * s + 1.0) * m0
+        + (3.0 * s2 - 2.0 * s) * m1;
+    let curvature = (12.0 * s - 6.0) * (v0 - v1) + (6.0 * s - 4.0) * m0 + (6.0 * s - 2.0) * m1;
+    (value, slope, curvature)
+}
+
+/// The first upward zero crossing in (0, 1] of the Hermite interpolant of
+/// a deflection <= 0 at the start and > 0 at the end: the first of 16
+/// samples above zero, then bisection to the float resolution of s.
+fn first_crossing(v0: f64, m0: f64, v1: f64, m1: f64) -> f64 {
+    const SAMPLES: u32 = 16;
+    let mut lo = 0.0;
+    let mut hi = 1.0;
+    for k in 1..=SAMPLES {
+        let s = f64::from(k) / f64::from(SAMPLES);
+        if hermite(v0, m0, v1, m1, s).0 > 0.0 {
+            hi = s;
+            break;
+        }
+        lo = s;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if hermite(v0, m0, v1, m1, mid).0 > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// The earliest touchdown over a step of `dt_s` among the tyres whose
+/// deflection went from <= 0 (`d0`, m) to > 0 (`d1`), with the rates
+/// `rate0`, `rate1` (m/s) at the ends, or `None`.
+pub(super) fn earliest_touchdown(
+    d0: &[f64; 4],
+    rate0: &[f64; 4],
+    d1: &[f64; 4],
+    rate1: &[f64; 4],
+    dt_s: f64,
+) -> Option<Touchdown> {
+    let mut earliest: Option<Touchdown> = None;
+    for i in 0..4 {
+        if !(d0[i] <= 0.0 && d1[i] > 0.0) {
+            continue;
+        }
+        let (m0, m1) = (rate0[i] * dt_s, rate1[i] * dt_s);
+        let s = first_crossing(d0[i], m0, d1[i], m1);
+        if earliest.is_some_and(|e| e.fraction <= s) {
+            continue;
+        }
+        // The stages of a step of h predict d with an error up to about
+        // h^2 |d''| / 4 (the second-order predictor of the last stage); a
+        // bracket of twice that over d' each side keeps them on their side,
+        // h the longer of the steps before and after the event. In units of
+        // s: h^2 d'' = the interpolant's curvature, h d' its slope.
+        let (_, slope, _) = hermite(d0[i], m0, d1[i], m1, s);
+        let curvature = [0.0, s, 1.0]
+            .iter()
+            .map(|&at| hermite(d0[i], m0, d1[i], m1, at).2.abs())
+            .fold(0.0, f64::max);
+        let half_bracket = if slope > 0.0 {
+            let longer = s.max(1.0 - s);
+            (0.5 * longer * longer * curvature / slope).clamp(MIN_HALF_BRACKET, MAX_HALF_BRACKET)
+        } else {
+            MAX_HALF_BRACKET
+        };
+        earliest = Some(Touchdown {
+            fraction: s,
+            half_bracket,
+        });
+    }
+    earliest
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_interpolant_reproduces_a_cubic_and_its_root() {
+        // d(s) = (s - 0.3)(s + 1)(s + 2) / 10: a cubic, reproduced exactly.
+        let d = |s: f64| (s - 0.3) * (s + 1.0) * (s + 2.0) / 10.0;
+        let dd = |s: f64| ((s + 1.0) * (s + 2.0) + (s - 0.3) * (2.0 * s + 3.0)) / 10.0;
+        for s in [0.0, 0.2, 0.7, 1.0] {
+            let (v, m, _) = hermite(d(0.0), dd(0.0), d(1.0), dd(1.0), s);
+            assert!((v - d(s)).abs() < 1e-15 && (m - dd(s)).abs() < 1e-14);
+        }
+        let s = first_crossing(d(0.0), dd(0.0), d(1.0), dd(1.0));
+        assert!((s - 0.3).abs() < 1e-15, "{s}");
+    }
+
+    #[test]
+    fn the_earliest_of_two_touchdowns_is_taken_and_lift_offs_ignored() {
+        // Wheel 1 lands at 0.6, wheel 2 at 0.25 (linear), wheel 3 lifts off.
+        let d0 = [0.01, -0.6, -0.25, 0.1];
+        let d1 = [0.01, 0.4, 0.75, -0.1];
+        let rate = [0.0, 1.0, 1.0, -0.2];
+        let e = earliest_touchdown(&d0, &rate, &d1, &rate, 1.0).unwrap();
+        assert!((e.fraction - 0.25).abs() < 1e-15, "{e:?}");
+        // A straight line: no curvature, the least bracket.
+        assert_eq!(e.half_bracket, MIN_HALF_BRACKET);
+        assert_eq!(earliest_touchdown(&d1, &rate, &d1, &rate, 1.0), None);
+    }
+}
