@@ -38,15 +38,16 @@ use crate::model::fastmath::Math;
 /// beyond it the step is taken unsplit, first order through its event.
 pub(super) const MAX_SPLITS: u32 = 3;
 
-/// The width each side of a located touchdown, as a fraction of the step,
-/// is capped at: a grazing touchdown (d' near zero) asks for a wide bracket
-/// but its jump c d' is small.
-const MAX_HALF_BRACKET: f64 = 0.1;
+/// How far ahead of a located touchdown the step before it may end, as a
+/// fraction of the step: a grazing touchdown (d' near zero) asks for a long
+/// lead but its jump c d' is small.
+const MAX_LEAD: f64 = 0.1;
 
-/// The least half-width, as a fraction of the step: the located time and
-/// the predicted deflections carry rounding, and a step of zero length
-/// would have no mean recoil force.
-const MIN_HALF_BRACKET: f64 = 1e-6;
+/// The least lead, and the length of the step across the event beyond it,
+/// as fractions of the step: the located time and the predicted deflections
+/// carry rounding, and a step of zero length would have no mean recoil
+/// force.
+const MIN_LEAD: f64 = 1e-6;
 
 impl Vehicle {
     /// One step of `dt_s` by the scheme of `sim.integrator`, split at the
@@ -117,15 +118,14 @@ impl Vehicle {
         splits_left: u32,
     ) -> Result<(), StepError> {
         let t_event_s = event.fraction * dt_s;
-        let half_s = event.half_bracket * dt_s;
         // Substeps shorter than float noise of the step are merged into the
         // one across the event.
         let noise_s = 1e-9 * dt_s;
-        let mut a = t_event_s - half_s;
+        let mut a = t_event_s - event.lead * dt_s;
         if a < noise_s {
             a = 0.0;
         }
-        let mut b = t_event_s + half_s;
+        let mut b = t_event_s + MIN_LEAD * dt_s;
         if b > dt_s - noise_s {
             b = dt_s;
         }
@@ -140,12 +140,12 @@ impl Vehicle {
     }
 }
 
-/// A located touchdown: where in the step, and the half-width of the step
-/// across it, both as fractions of the step.
+/// A located touchdown: where in the step, and how far ahead of it the
+/// step before it ends, both as fractions of the step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct Touchdown {
     pub(super) fraction: f64,
-    pub(super) half_bracket: f64,
+    pub(super) lead: f64,
 }
 
 /// The cubic Hermite interpolant on [0, 1] of a function with values `v0`,
@@ -215,25 +215,21 @@ pub(super) fn earliest_touchdown(
             continue;
         }
         // The stages of a step of h predict d with an error up to about
-        // h^2 |d''| / 4 (the second-order predictor of the last stage); a
-        // bracket of twice that over d' each side keeps them on their side,
-        // h the longer of the steps before and after the event. In units of
-        // s: h^2 d'' = the interpolant's curvature, h d' its slope.
-        let (_, slope, _) = hermite(d0[i], m0, d1[i], m1, s);
-        let curvature = [0.0, s, 1.0]
-            .iter()
-            .map(|&at| hermite(d0[i], m0, d1[i], m1, at).2.abs())
-            .fold(0.0, f64::max);
-        let half_bracket = if slope > 0.0 {
-            let longer = s.max(1.0 - s);
-            (0.5 * longer * longer * curvature / slope).clamp(MIN_HALF_BRACKET, MAX_HALF_BRACKET)
+        // h^2 |d''| / 4 (the second-order predictor of the last stage), so
+        // the step before the event ends ahead of it by twice that over d'
+        // (h the step before the event): its stages all see the tyre off
+        // the road. d'' before the event is that of the quadratic through
+        // the start's value and rate and the root (the end's values carry
+        // the contact). In units of s: h^2 d'' = curvature, h d' = slope.
+        // After the event the stages only move on into the contact.
+        let a = -(d0[i] + m0 * s) / (s * s);
+        let slope = m0 + 2.0 * a * s;
+        let lead = if slope > 0.0 {
+            (s * s * a.abs() / slope).clamp(MIN_LEAD, MAX_LEAD)
         } else {
-            MAX_HALF_BRACKET
+            MAX_LEAD
         };
-        earliest = Some(Touchdown {
-            fraction: s,
-            half_bracket,
-        });
+        earliest = Some(Touchdown { fraction: s, lead });
     }
     earliest
 }
@@ -241,6 +237,37 @@ pub(super) fn earliest_touchdown(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::fastmath::Fast;
+    use crate::model::vehicle::{idx, VehicleParams, SERIAL_STATE_LEN};
+
+    fn state_bits(v: &Vehicle) -> Vec<u64> {
+        let mut s = [0.0; SERIAL_STATE_LEN];
+        v.write_state(&mut s);
+        s.iter().map(|x| x.to_bits()).collect()
+    }
+
+    #[test]
+    fn steps_without_a_touchdown_are_the_schemes_own_bit_for_bit() {
+        let inputs = Inputs::default();
+        let on_road = Vehicle::new(VehicleParams::default(), &inputs).expect("defaults");
+        // The front left hub 0.2 m up: its tyre off the road (a static
+        // deflection of about 0.1 m) and falling, but not landing in 10 ms.
+        let mut lifted = on_road.clone();
+        let mut s = [0.0; SERIAL_STATE_LEN];
+        lifted.write_state(&mut s);
+        s[1 + idx::WHEEL_Z] += 0.2;
+        lifted.read_state(&s).expect("finite");
+        for start in [on_road, lifted] {
+            let (mut located, mut whole) = (start.clone(), start);
+            for _ in 0..10 {
+                located
+                    .step_locating_events::<Fast>(1e-3, &inputs)
+                    .expect("a step");
+                whole.step_scheme::<Fast>(1e-3, &inputs).expect("a step");
+                assert_eq!(state_bits(&located), state_bits(&whole));
+            }
+        }
+    }
 
     #[test]
     fn the_interpolant_reproduces_a_cubic_and_its_root() {
@@ -264,7 +291,7 @@ mod tests {
         let e = earliest_touchdown(&d0, &rate, &d1, &rate, 1.0).unwrap();
         assert!((e.fraction - 0.25).abs() < 1e-15, "{e:?}");
         // A straight line: no curvature, the least bracket.
-        assert_eq!(e.half_bracket, MIN_HALF_BRACKET);
+        assert_eq!(e.lead, MIN_LEAD);
         assert_eq!(earliest_touchdown(&d1, &rate, &d1, &rate, 1.0), None);
     }
 }
