@@ -95,8 +95,17 @@ impl Vehicle {
         let split = self.steps_around::<M>(&event, dt_s, inputs, splits_left - 1);
         match split {
             Ok(()) => {
-                // The clock of the unsplit step, not the sum of three.
+                // The clock of the unsplit step, not the sum of three, and
+                // the running summary sampled at the step's end as the
+                // unsplit step samples it (not at the substeps' ends).
                 self.time_s = before.time_s + dt_s;
+                self.summary = before.summary;
+                self.summary.update(
+                    &self.x,
+                    &self.tyres_now.wheels.normal_load_n,
+                    self.time_s,
+                    dt_s,
+                );
                 Ok(())
             }
             Err(e) => {
