@@ -70,7 +70,10 @@ impl Vehicle {
     /// The step tried whole, then, at a touchdown within it, redone in
     /// three around it; `splits_left` bounds the recursion. On an error the
     /// vehicle is left at the step's start (the tip-over time, if one, kept).
-    #[inline(never)]
+    /// Inlined where the step is (the AVX2 build of the scheme where the
+    /// CPU has it: every airborne step takes this path); the recursion goes
+    /// through [`Vehicle::substep_locating_events`].
+    #[inline(always)]
     fn step_split_at_touchdowns<M: Math>(
         &mut self,
         dt_s: f64,
@@ -117,8 +120,20 @@ impl Vehicle {
         }
     }
 
+    /// A step before or after a located touchdown, which may split again.
+    #[inline(never)]
+    fn substep_locating_events<M: Math>(
+        &mut self,
+        dt_s: f64,
+        inputs: &Inputs,
+        splits_left: u32,
+    ) -> Result<(), StepError> {
+        self.step_split_at_touchdowns::<M>(dt_s, inputs, splits_left)
+    }
+
     /// The three steps around a touchdown at `event` within a step of
     /// `dt_s`: those before and after it may split again.
+    #[inline(never)]
     fn steps_around<M: Math>(
         &mut self,
         event: &Touchdown,
@@ -139,11 +154,11 @@ impl Vehicle {
             b = dt_s;
         }
         if a > 0.0 {
-            self.step_split_at_touchdowns::<M>(a, inputs, splits_left)?;
+            self.substep_locating_events::<M>(a, inputs, splits_left)?;
         }
         self.step_scheme::<M>(b - a, inputs)?;
         if b < dt_s {
-            self.step_split_at_touchdowns::<M>(dt_s - b, inputs, splits_left)?;
+            self.substep_locating_events::<M>(dt_s - b, inputs, splits_left)?;
         }
         Ok(())
     }
