@@ -11,8 +11,10 @@
 //!
 //! Detection is free on the common step: a touchdown needs a tyre off the
 //! road at the step's start, where the loads of the last step's end are at
-//! hand; only then is the step tried with a copy of the vehicle kept. A
-//! deflection that went from <= 0 to > 0 over the trial step is located on
+//! hand; only then is the step tried with a copy of the vehicle kept, and
+//! only if such a tyre carries load at its end are the deflections
+//! computed. A deflection that went from <= 0 to > 0 over the trial step
+//! is located on
 //! the cubic Hermite interpolant of d from its values and rates at both
 //! ends (the approach of Shampine and Thompson, "Event location for
 //! ordinary differential equations", Comput. Math. Appl. 39, 2000: locate
@@ -80,14 +82,31 @@ impl Vehicle {
         inputs: &Inputs,
         splits_left: u32,
     ) -> Result<(), StepError> {
-        let (d0, rate0) = self
-            .derived
-            .tyre_deflections_and_rates(&self.x, &self.ground);
-        if splits_left == 0 || d0.iter().all(|&d| d > 0.0) {
+        // The tyres without load at the start: only these can land (a
+        // deflection <= 0 carries none).
+        let unloaded: [bool; 4] = if self.tyres_now.valid {
+            // (a NaN load counts as unloaded: the step then checks it)
+            self.tyres_now
+                .wheels
+                .normal_load_n
+                .map(|f| f.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater))
+        } else {
+            [true; 4]
+        };
+        if splits_left == 0 || !unloaded.contains(&true) {
             return self.step_scheme::<M>(dt_s, inputs);
         }
         let before = self.clone();
         self.step_scheme::<M>(dt_s, inputs)?;
+        // A tyre that carries load at the end is compressed there; one
+        // that landed and left the road again within the step is not seen.
+        let loads = &self.tyres_now.wheels.normal_load_n;
+        if !(0..4).any(|i| unloaded[i] && loads[i] > 0.0) {
+            return Ok(());
+        }
+        let (d0, rate0) = before
+            .derived
+            .tyre_deflections_and_rates(&before.x, &before.ground);
         let (d1, rate1) = self
             .derived
             .tyre_deflections_and_rates(&self.x, &self.ground);
