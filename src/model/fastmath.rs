@@ -178,10 +178,105 @@ const LN2_LO: f64 = -4.2009150726810846e-11;
 const ROUNDER: f64 = 6755399441055744.0;
 /// Arguments of sin/cos beyond which the three-part reduction loses bits.
 const TRIG_FAST_LIMIT: f64 = 1.0e5;
+/// Below this |x| exp4 runs its kernel (libm beyond).
+const EXP_FAST_LIMIT: f64 = 700.0;
+/// From this |x| on tanh4 is +-1 exactly.
+const TANH_LIMIT: f64 = 22.0;
 
 /// What the polynomial schemes below need: f64 and its four lanes.
+/// The four-lane kernels' constants, each stored in four lanes. AVX2's
+/// arithmetic takes a full-width memory operand but no broadcast one, and
+/// LLVM lowers a constant splat to a broadcast into a register at every
+/// use (about a third of a tyre evaluation's instructions); read through
+/// [`lanes4`], whose pointer the optimiser cannot see through, these are
+/// ordinary memory operands of the arithmetic. The same values, so the
+/// same bits.
+#[repr(C)]
+struct Lanes4Constants {
+    atan_p: [F64x4; 12],
+    sin_s: [F64x4; 6],
+    cos_k: [F64x4; 6],
+    exp_x: [F64x4; 10],
+    tan_pi_8: F64x4,
+    tan_3pi_8: F64x4,
+    pi_2_hi: F64x4,
+    pi_2_lo: F64x4,
+    pi_4_hi: F64x4,
+    pi_4_lo: F64x4,
+    pio2_1: F64x4,
+    pio2_2: F64x4,
+    pio2_3: F64x4,
+    frac_2_pi: F64x4,
+    log2_e: F64x4,
+    ln2_hi: F64x4,
+    ln2_lo: F64x4,
+    rounder: F64x4,
+    one: F64x4,
+    half: F64x4,
+    two: F64x4,
+    trig_fast_limit: F64x4,
+    exp_fast_limit: F64x4,
+    tanh_limit: F64x4,
+}
+
+const fn splat_each<const N: usize>(c: [f64; N]) -> [F64x4; N] {
+    let mut out = [F64x4([0.0; 4]); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = F64x4([c[i]; 4]);
+        i += 1;
+    }
+    out
+}
+
+static LANES4: Lanes4Constants = Lanes4Constants {
+    atan_p: splat_each(ATAN_P),
+    sin_s: splat_each(SIN_S),
+    cos_k: splat_each(COS_K),
+    exp_x: splat_each(EXP_X),
+    tan_pi_8: F64x4([TAN_PI_8; 4]),
+    tan_3pi_8: F64x4([TAN_3PI_8; 4]),
+    pi_2_hi: F64x4([PI_2_HI; 4]),
+    pi_2_lo: F64x4([PI_2_LO; 4]),
+    pi_4_hi: F64x4([PI_4_HI; 4]),
+    pi_4_lo: F64x4([PI_4_LO; 4]),
+    pio2_1: F64x4([PIO2_1; 4]),
+    pio2_2: F64x4([PIO2_2; 4]),
+    pio2_3: F64x4([PIO2_3; 4]),
+    frac_2_pi: F64x4([std::f64::consts::FRAC_2_PI; 4]),
+    log2_e: F64x4([std::f64::consts::LOG2_E; 4]),
+    ln2_hi: F64x4([LN2_HI; 4]),
+    ln2_lo: F64x4([LN2_LO; 4]),
+    rounder: F64x4([ROUNDER; 4]),
+    one: F64x4([1.0; 4]),
+    half: F64x4([0.5; 4]),
+    two: F64x4([2.0; 4]),
+    trig_fast_limit: F64x4([TRIG_FAST_LIMIT; 4]),
+    exp_fast_limit: F64x4([EXP_FAST_LIMIT; 4]),
+    tanh_limit: F64x4([TANH_LIMIT; 4]),
+};
+
+/// [`LANES4`] through a pointer the optimiser cannot trace back to the
+/// static (an empty `asm!` hands it back), so that it cannot fold the
+/// values into broadcast constants. Not `pure`: each call is a pointer of
+/// its own, so that the loads of one kernel are not merged with
+/// another's into registers held (and spilled) across the whole caller;
+/// each constant stays a memory operand at its use.
+#[inline(always)]
+fn lanes4() -> &'static Lanes4Constants {
+    #[allow(unused_mut)]
+    let mut p: *const Lanes4Constants = &LANES4;
+    #[cfg(any(target_arch = "x86_64", target_arch = "aarch64"))]
+    // SAFETY: the assembly is empty: it reads and writes nothing, and `p`
+    // comes back as it went in.
+    unsafe {
+        std::arch::asm!("/* {0} */", inout(reg) p, options(nomem, nostack, preserves_flags));
+    }
+    // SAFETY: `p` points at the static LANES4, which nothing writes.
+    unsafe { &*p }
+}
+
 trait Ring: Copy + Add<Output = Self> + Mul<Output = Self> {
-    fn splat(v: f64) -> Self;
     /// self * a + b, rounded after the product and after the sum: not a
     /// fused multiply-add, so that the SSE2 baseline (what CPUs without
     /// AVX2 and FMA run) computes the AVX2 copy's bits at full speed
@@ -192,10 +287,6 @@ trait Ring: Copy + Add<Output = Self> + Mul<Output = Self> {
 
 impl Ring for f64 {
     #[inline(always)]
-    fn splat(v: f64) -> Self {
-        v
-    }
-    #[inline(always)]
     fn mul_plus(self, a: Self, b: Self) -> Self {
         self * a + b
     }
@@ -203,16 +294,12 @@ impl Ring for f64 {
 
 impl Ring for F64x4 {
     #[inline(always)]
-    fn splat(v: f64) -> Self {
-        F64x4::splat(v)
-    }
-    #[inline(always)]
     fn mul_plus(self, a: Self, b: Self) -> Self {
         F64x4::mul_plus(self, a, b)
     }
 }
 
-// The polynomials with coefficients `c` (constant term first) by Estrin's
+// The polynomials with coefficients `k` (constant term first) by Estrin's
 // scheme: adjacent terms paired with x, the pairs with x^2, then x^4 and
 // x^8. The chain of dependent operations is log2(N) multiply-adds long
 // where Horner's is N - 1: the kernels are bound by latency, not by the
@@ -220,8 +307,7 @@ impl Ring for F64x4 {
 // optimiser's unrolling.
 
 #[inline(always)]
-fn estrin6<T: Ring>(c: &[f64; 6], x: T) -> T {
-    let k = c.map(T::splat);
+fn estrin6<T: Ring>(k: &[T; 6], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let p0 = k[1].mul_plus(x, k[0]);
@@ -231,8 +317,7 @@ fn estrin6<T: Ring>(c: &[f64; 6], x: T) -> T {
 }
 
 #[inline(always)]
-fn estrin10<T: Ring>(c: &[f64; 10], x: T) -> T {
-    let k = c.map(T::splat);
+fn estrin10<T: Ring>(k: &[T; 10], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
@@ -247,8 +332,7 @@ fn estrin10<T: Ring>(c: &[f64; 10], x: T) -> T {
 }
 
 #[inline(always)]
-fn estrin12<T: Ring>(c: &[f64; 12], x: T) -> T {
-    let k = c.map(T::splat);
+fn estrin12<T: Ring>(k: &[T; 12], x: T) -> T {
     let x2 = x * x;
     let x4 = x2 * x2;
     let x8 = x4 * x4;
@@ -364,29 +448,30 @@ pub fn tanh(x: f64) -> f64 {
 /// signs in one evaluation.
 #[inline(always)]
 pub fn tanh4(x: F64x4) -> F64x4 {
+    let l = lanes4();
     let ax = x.abs();
-    let limit = F64x4::splat(22.0);
+    let limit = l.tanh_limit;
     let saturated = ax.ge(limit);
-    let one = F64x4::splat(1.0).copysign(x);
+    let one = l.one.copysign(x);
     if saturated.all() {
         return one;
     }
     // NaN lanes are neither inside nor saturated: they return x.
     let inside = ax.lt(limit);
-    let a = F64x4::splat(2.0) * inside.select(ax, F64x4::splat(0.0));
+    let a = l.two * inside.select(ax, F64x4::splat(0.0));
     // expm1_small_positive without its branch at k = 0, where the scale
     // is exactly 1 and the general formula gives the same bits.
-    let rounder = F64x4::splat(ROUNDER);
-    let shifted = a * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
+    let rounder = l.rounder;
+    let shifted = a * l.log2_e + rounder;
     let k = shifted - rounder;
-    let r = (a - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let expm1_r = Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
+    let r = (a - k * l.ln2_hi) - k * l.ln2_lo;
+    let expm1_r = Ring::mul_plus(r * r, estrin10(&l.exp_x, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
     let scale = F64x4::from_bits(k_int.wrapping_add(U64x4::splat(1023)).shift_left(52));
-    let e = scale * expm1_r + (scale - F64x4::splat(1.0));
-    let t = (e / (e + F64x4::splat(2.0))).copysign(x);
+    let e = scale * expm1_r + (scale - l.one);
+    let t = (e / (e + l.two)).copysign(x);
     inside.select(t, saturated.select(one, x))
 }
 
@@ -421,7 +506,7 @@ fn exp_kernel(x: f64) -> f64 {
 /// [`atan`] of four lanes, lane by lane the same bits.
 #[inline(always)]
 pub fn atan4(x: F64x4) -> F64x4 {
-    atan_ratio4(x, F64x4::splat(1.0))
+    atan_ratio4(x, lanes4().one)
 }
 
 /// atan(y / x) of four lanes for x > 0, from y and x with the one division
@@ -430,23 +515,18 @@ pub fn atan4(x: F64x4) -> F64x4 {
 /// series. Within 2 ulp of atan2(y, x), as [`atan`].
 #[inline(always)]
 pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
+    let l = lanes4();
     let ay = y.abs();
-    let big = ay.gt(F64x4::splat(TAN_3PI_8) * x);
-    let mid = ay.gt(F64x4::splat(TAN_PI_8) * x);
+    let big = ay.gt(l.tan_3pi_8 * x);
+    let mid = ay.gt(l.tan_pi_8 * x);
     let num = big.select(-x, mid.select(ay - x, ay));
     let den = big.select(ay, mid.select(ay + x, x));
     let zero = F64x4::splat(0.0);
-    let off_hi = big.select(
-        F64x4::splat(PI_2_HI),
-        mid.select(F64x4::splat(PI_4_HI), zero),
-    );
-    let off_lo = big.select(
-        F64x4::splat(PI_2_LO),
-        mid.select(F64x4::splat(PI_4_LO), zero),
-    );
+    let off_hi = big.select(l.pi_2_hi, mid.select(l.pi_4_hi, zero));
+    let off_lo = big.select(l.pi_2_lo, mid.select(l.pi_4_lo, zero));
     let t = num / den;
     let z = t * t;
-    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&ATAN_P, z), off_lo));
+    let r = off_hi + (t + Ring::mul_plus(t * z, estrin12(&l.atan_p, z), off_lo));
     r.copysign(y)
 }
 
@@ -454,20 +534,17 @@ pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
 /// four when every lane is in its range, else [`sin`] lane by lane.
 #[inline(always)]
 pub fn sin4(x: F64x4) -> F64x4 {
-    if !x.abs().lt(F64x4::splat(TRIG_FAST_LIMIT)).all() {
+    let l = lanes4();
+    if !x.abs().lt(l.trig_fast_limit).all() {
         return F64x4(x.0.map(sin));
     }
-    let rounder = F64x4::splat(ROUNDER);
-    let shifted = x * F64x4::splat(std::f64::consts::FRAC_2_PI) + rounder;
+    let rounder = l.rounder;
+    let shifted = x * l.frac_2_pi + rounder;
     let k = shifted - rounder;
-    let r = ((x - k * F64x4::splat(PIO2_1)) - k * F64x4::splat(PIO2_2)) - k * F64x4::splat(PIO2_3);
+    let r = ((x - k * l.pio2_1) - k * l.pio2_2) - k * l.pio2_3;
     let z = r * r;
-    let s = Ring::mul_plus(r * z, estrin6(&SIN_S, z), r);
-    let c = Ring::mul_plus(
-        z * z,
-        estrin6(&COS_K, z),
-        F64x4::splat(1.0) - F64x4::splat(0.5) * z,
-    );
+    let s = Ring::mul_plus(r * z, estrin6(&l.sin_s, z), r);
+    let c = Ring::mul_plus(z * z, estrin6(&l.cos_k, z), l.one - l.half * z);
     let q = shifted.to_bits();
     let v = Mask4::from_low_bit(q).select(c, s);
     // Quadrants 2 and 3 negate: bit 1 of q into the sign bit.
@@ -478,14 +555,15 @@ pub fn sin4(x: F64x4) -> F64x4 {
 /// [`exp`] of four lanes, as [`sin4`].
 #[inline(always)]
 pub fn exp4(x: F64x4) -> F64x4 {
-    if !x.abs().lt(F64x4::splat(700.0)).all() {
+    let l = lanes4();
+    if !x.abs().lt(l.exp_fast_limit).all() {
         return F64x4(x.0.map(exp));
     }
-    let rounder = F64x4::splat(ROUNDER);
-    let shifted = x * F64x4::splat(std::f64::consts::LOG2_E) + rounder;
+    let rounder = l.rounder;
+    let shifted = x * l.log2_e + rounder;
     let k = shifted - rounder;
-    let r = (x - k * F64x4::splat(LN2_HI)) - k * F64x4::splat(LN2_LO);
-    let p = F64x4::splat(1.0) + Ring::mul_plus(r * r, estrin10(&EXP_X, r), r);
+    let r = (x - k * l.ln2_hi) - k * l.ln2_lo;
+    let p = l.one + Ring::mul_plus(r * r, estrin10(&l.exp_x, r), r);
     let k_int = shifted
         .to_bits()
         .wrapping_sub(U64x4::splat(ROUNDER.to_bits()));
