@@ -145,6 +145,15 @@ pub fn suspension_travel_m(
     wheel_z_m - corner_z
 }
 
+/// [f(0), f(1), f(2), f(3)] written out: `std::array::from_fn` of a body
+/// this long stays an out-of-line call (`core::array::try_from_fn`,
+/// compiled for the baseline even inside the AVX2 kernels), where four
+/// calls of the closure are inlined into the caller.
+#[inline(always)]
+fn per_wheel<T>(f: impl Fn(usize) -> T) -> [T; 4] {
+    [f(0), f(1), f(2), f(3)]
+}
+
 /// The spring and damper forces F_s + F_d of eqs. 1-5 at each corner, N (+
 /// pushing the body up and the wheel down), with the travel stops. The
 /// spring acts vertically between the wheel's hub and the body point
@@ -163,7 +172,7 @@ pub fn suspension_forces_n(
     let (sr, cr) = body.sin_cos_roll;
     let (sp, cp) = body.sin_cos_pitch;
     let (roll_rate, pitch_rate) = (body.roll_rate_rad_s, body.pitch_rate_rad_s);
-    std::array::from_fn(|i| {
+    per_wheel(|i| {
         let (xi, yi) = (c.wheel_x_m[i], c.wheel_y_m[i]);
         let corner_zd = body.heave_rate_m_s + yi * (cr * cp * roll_rate - sr * sp * pitch_rate)
             - xi * cp * pitch_rate;
@@ -200,7 +209,7 @@ pub fn tyre_deflections_m(
     axles: &[AxleRoll; 2],
     hub_above_road_m: &[f64; 4],
 ) -> [f64; 4] {
-    std::array::from_fn(|i| {
+    per_wheel(|i| {
         axles[i / 2].tyre_deflection_m(
             c.static_deflection_m[i],
             hub_above_road_m[i],
@@ -224,7 +233,7 @@ pub fn tyre_normal_loads_n(
 ) -> [f64; 4] {
     let (axles, rate) = axle_rolls(c, wheel_z_m, wheel_z_rate_m_s);
     let deflection = tyre_deflections_m(c, &axles, hub_above_road_m);
-    std::array::from_fn(|i| {
+    per_wheel(|i| {
         let k = i / 2;
         let deflection_rate =
             axles[k].tyre_deflection_rate_m_s(hub_above_road_rate_m_s[i], rate[k], c.hub_height_m);
@@ -248,7 +257,7 @@ pub fn contact_lateral_speeds_m_s(
     axle_rate_rad_s: &[f64; 2],
     wheel_z_m: &[f64; 4],
 ) -> [f64; 4] {
-    std::array::from_fn(|i| {
+    per_wheel(|i| {
         let k = i / 2;
         let lever =
             c.roll_centre_above_hub_m[k] * axles[k].cos + c.axle_centre_height_m(wheel_z_m, k);

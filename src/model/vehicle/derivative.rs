@@ -401,8 +401,12 @@ impl Vehicle {
         let spring_n =
             ride::suspension_forces_n(r, &p.limits, &d.ride, &body, wheel_z_m, wheel_z_rate_m_s);
         let (axles, axle_rate) = ride::axle_rolls(&d.ride, wheel_z_m, wheel_z_rate_m_s);
-        let anti_roll_nm =
-            ride::anti_roll_moments_nm(r, body.roll_rad, axles.map(|a| M::atan(a.sin / a.cos)));
+        // Written out: `map` of this body stays an out-of-line call.
+        let axle_roll_rad = [
+            M::atan(axles[0].sin / axles[0].cos),
+            M::atan(axles[1].sin / axles[1].cos),
+        ];
+        let anti_roll_nm = ride::anti_roll_moments_nm(r, body.roll_rad, axle_roll_rad);
 
         // Tyres (eqs. 4-5, 22-23, 6-13; slip.rs, tyre/). Tyres given were
         // evaluated at u's road-wheel angle with M's sine and cosine: theirs
