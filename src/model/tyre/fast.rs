@@ -147,6 +147,27 @@ impl PeakSlipTable {
     }
 }
 
+/// A coefficient set's a1..a8 and C, each in four lanes, stored with the
+/// tyre: the lanes' arithmetic reads them as memory operands, where
+/// splatting them from the parameters at every evaluation costs a
+/// broadcast per use (a9..a11, the camber terms, do not enter).
+#[derive(Clone, Debug)]
+struct SetLanes {
+    a: [F64x4; 8],
+    shape_c: f64,
+    shape_c4: F64x4,
+}
+
+impl SetLanes {
+    fn new(set: &MagicFormulaCoefficients) -> Self {
+        Self {
+            a: std::array::from_fn(|i| F64x4::splat(set.a[i])),
+            shape_c: set.shape_c,
+            shape_c4: F64x4::splat(set.shape_c),
+        }
+    }
+}
+
 /// B, C, D, E of one channel at four loads (lane i = wheel i).
 #[derive(Clone, Copy, Debug)]
 struct Factors4 {
@@ -161,14 +182,8 @@ struct Factors4 {
 impl Factors4 {
     /// [`MagicFormulaFactors::new`] with the kernels of [`fastmath`], lane by lane.
     #[inline(always)]
-    fn new(
-        set: &MagicFormulaCoefficients,
-        law: Stiffness,
-        fz: F64x4,
-        mu: F64x4,
-        stiffness_scale: f64,
-    ) -> Self {
-        let a = set.a.map(F64x4::splat);
+    fn new(set: &SetLanes, law: Stiffness, fz: F64x4, mu: F64x4, stiffness_scale: f64) -> Self {
+        let a = &set.a;
         let c = set.shape_c;
         let bcd = F64x4::splat(stiffness_scale)
             * match law {
@@ -178,7 +193,7 @@ impl Factors4 {
         let d = (a[0] * fz * fz + a[1] * fz) * mu;
         let e = a[5] * fz * fz + a[6] * fz + a[7];
         // 1 / (C D) is ready long before BCD's transcendental chain ends.
-        let inv_cd = F64x4::splat(1.0) / (F64x4::splat(c) * d);
+        let inv_cd = F64x4::splat(1.0) / (set.shape_c4 * d);
         let b = d
             .abs()
             .gt(F64x4::splat(1e-12))
@@ -276,6 +291,10 @@ pub struct Tyre {
     inv_load_scale: f64,
     /// Shared with every tyre of the same coefficient sets and load range.
     peaks: Arc<PeakSlipTables>,
+    /// The lateral, longitudinal and aligning sets in lanes.
+    lateral: SetLanes,
+    longitudinal: SetLanes,
+    aligning: SetLanes,
 }
 
 /// The lateral and longitudinal peak-slip tables of one tyre: immutable
@@ -385,6 +404,9 @@ impl Tyre {
         Self {
             inv_load_scale: 1.0 / params.load_scale(),
             peaks,
+            lateral: SetLanes::new(&params.lateral),
+            longitudinal: SetLanes::new(&params.longitudinal),
+            aligning: SetLanes::new(&params.aligning),
             params: params.clone(),
         }
     }
@@ -456,15 +478,15 @@ impl Tyre {
             F64x4::splat(p.mu_longitudinal()) * friction,
             p.cornering_stiffness_scale,
         );
-        let lat = Factors4::new(&p.lateral, Stiffness::Lateral, fz_kn, mu_y, k);
+        let lat = Factors4::new(&self.lateral, Stiffness::Lateral, fz_kn, mu_y, k);
         let lon = Factors4::new(
-            &p.longitudinal,
+            &self.longitudinal,
             Stiffness::Exponential,
             fz_kn,
             mu_x,
             p.longitudinal_stiffness_scale,
         );
-        let ali = Factors4::new(&p.aligning, Stiffness::Exponential, fz_kn, mu_y, k);
+        let ali = Factors4::new(&self.aligning, Stiffness::Exponential, fz_kn, mu_y, k);
         let u_lat = self.peaks.lateral.peak_u4(&lat, fz_kn);
         let u_lon = self.peaks.longitudinal.peak_u4(&lon, fz_kn);
         // Peak slip u* / |B|, infinite where |B| < 1e-12 (as peak_slip):
