@@ -357,7 +357,9 @@ pub fn wheel_hop_accelerations(
 /// the left of their roll centres. On a banked or graded road the weight
 /// acts along `gravity_m_s2` (road axes): the centre of gravity, at its
 /// height at rest H above the road, is projected on the road along it,
-/// H (g_x, g_y) / (-g_z) from its foot.
+/// H (g_x, g_y) / (-g_z) from its foot. Inlined: out of line it is
+/// compiled for the SSE2 baseline even when the AVX2 step calls it.
+#[inline(always)]
 pub fn support<M: Math>(
     r: &RideParams,
     c: &RideConstants,
