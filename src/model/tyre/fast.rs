@@ -81,7 +81,8 @@ impl PeakSlipTable {
         let accurate = (0..PEAK_TABLE_INTERVALS / 4).all(|k| {
             let fz: [f64; 4] = std::array::from_fn(|l| ((4 * k + l) as f64 + 0.5) * step_kn);
             let e = fz.map(e_at);
-            let u = table.tabulated_u4(&nodes, F64x4(fz), F64x4(e), F64x4(e.map(|e| 1.0 - e)));
+            let rows = table.rows(F64x4(fz));
+            let u = table.tabulated_u4(&nodes, &rows, F64x4(e), F64x4(e.map(|e| 1.0 - e)));
             (0..4).all(|l| {
                 let exact = peak_u(e[l], target);
                 (u.0[l] - exact).abs() <= PEAK_TABLE_TOLERANCE * exact
@@ -93,37 +94,56 @@ impl PeakSlipTable {
         table
     }
 
-    /// u* from the table at four loads `fz_kn` (0 <= fz_kn <=
-    /// max_fit_load_kn, kN), where the channel's curvature factor is `e`
-    /// and `one_minus_e` = 1 - e: the interpolant of 1/u* and one Newton
-    /// step.
+    /// Where four loads `fz_kn` (0 <= fz_kn <= max_fit_load_kn, kN) fall
+    /// in the table: each lane's interval and the cubic Hermite basis at
+    /// its place in it. The same for every table of the same load range
+    /// (the lateral and the longitudinal one): computed once for both.
     #[inline(always)]
-    fn tabulated_u4(
-        &self,
-        nodes: &[[f64; 2]; PEAK_TABLE_INTERVALS + 1],
-        fz_kn: F64x4,
-        e: F64x4,
-        one_minus_e: F64x4,
-    ) -> F64x4 {
-        // The four lanes' table rows, then the interpolation and the Newton
-        // step in lanes.
+    fn rows(&self, fz_kn: F64x4) -> TableRows {
         let s = fz_kn * F64x4::splat(self.inv_step_kn);
         let mut t = F64x4::splat(0.0);
-        let (mut w0, mut m0, mut w1, mut m1) = (t, t, t, t);
+        let mut k = [0; 4];
         for i in 0..4 {
-            let k = (s.0[i] as usize).min(PEAK_TABLE_INTERVALS - 1);
-            t.0[i] = s.0[i] - k as f64;
-            [w0.0[i], m0.0[i]] = nodes[k];
-            [w1.0[i], m1.0[i]] = nodes[k + 1];
+            k[i] = (s.0[i] as usize).min(PEAK_TABLE_INTERVALS - 1);
+            t.0[i] = s.0[i] - k[i] as f64;
         }
         let h = F64x4::splat(self.step_kn);
         let (one, two, three) = (F64x4::splat(1.0), F64x4::splat(2.0), F64x4::splat(3.0));
         let t2 = t * t;
         let t3 = t2 * t;
-        let w = (two * t3 - three * t2 + one) * w0
-            + (t3 - two * t2 + t) * h * m0
-            + (three * t2 - two * t3) * w1
-            + (t3 - t2) * h * m1;
+        TableRows {
+            k,
+            basis: [
+                two * t3 - three * t2 + one,
+                (t3 - two * t2 + t) * h,
+                three * t2 - two * t3,
+                (t3 - t2) * h,
+            ],
+        }
+    }
+
+    /// u* from the table at the four loads of `rows`, where the channel's
+    /// curvature factor is `e` and `one_minus_e` = 1 - e: the interpolant
+    /// of 1/u* and one Newton step.
+    #[inline(always)]
+    fn tabulated_u4(
+        &self,
+        nodes: &[[f64; 2]; PEAK_TABLE_INTERVALS + 1],
+        rows: &TableRows,
+        e: F64x4,
+        one_minus_e: F64x4,
+    ) -> F64x4 {
+        // The four lanes' table rows, then the interpolation and the Newton
+        // step in lanes.
+        let zero = F64x4::splat(0.0);
+        let (mut w0, mut m0, mut w1, mut m1) = (zero, zero, zero, zero);
+        for (i, &k) in rows.k.iter().enumerate() {
+            [w0.0[i], m0.0[i]] = nodes[k];
+            [w1.0[i], m1.0[i]] = nodes[k + 1];
+        }
+        let [b0, b1, b2, b3] = rows.basis;
+        let w = b0 * w0 + b1 * m0 + b2 * w1 + b3 * m1;
+        let one = F64x4::splat(1.0);
         // atan(1 / w) from w itself: the reciprocal and the kernel's
         // reduction run side by side, not in series.
         let u = one / w;
@@ -139,9 +159,9 @@ impl PeakSlipTable {
     /// The roots u* = B x* of four lanes (infinite where the curve has no
     /// peak): [`MagicFormulaFactors::peak_slip`] is u* / |B|.
     #[inline(always)]
-    fn peak_u4(&self, f: &Factors4, fz_kn: F64x4) -> F64x4 {
+    fn peak_u4(&self, f: &Factors4, rows: &TableRows) -> F64x4 {
         match &self.nodes {
-            Some(nodes) => self.tabulated_u4(nodes, fz_kn, f.e, f.one_minus_e),
+            Some(nodes) => self.tabulated_u4(nodes, rows, f.e, f.one_minus_e),
             None => F64x4(f.e.0.map(|e| peak_u(e, self.target))),
         }
     }
@@ -166,6 +186,15 @@ impl SetLanes {
             shape_c4: F64x4::splat(set.shape_c),
         }
     }
+}
+
+/// Four loads' places in a peak-slip table ([`PeakSlipTable::rows`]):
+/// each lane's interval and the cubic Hermite basis (value at the left
+/// node, slope there times the step, value and slope times the step at the
+/// right node).
+struct TableRows {
+    k: [usize; 4],
+    basis: [F64x4; 4],
 }
 
 /// B, C, D, E of one channel at four loads (lane i = wheel i).
@@ -341,10 +370,16 @@ fn peak_slip_cache() -> std::sync::MutexGuard<'static, Vec<(PeakSlipKey, Arc<Pea
 
 impl PeakSlipTables {
     fn build(p: &TyreParams) -> Self {
-        Self {
+        // One load range for both: Tyre::loads4_on shares their rows.
+        let tables = Self {
             lateral: PeakSlipTable::new(&p.lateral, p.max_fit_load_kn),
             longitudinal: PeakSlipTable::new(&p.longitudinal, p.max_fit_load_kn),
-        }
+        };
+        debug_assert_eq!(
+            tables.lateral.inv_step_kn.to_bits(),
+            tables.longitudinal.inv_step_kn.to_bits()
+        );
+        tables
     }
 
     /// The tables of `p`, from the cache or built (and then cached).
@@ -487,8 +522,11 @@ impl Tyre {
             p.longitudinal_stiffness_scale,
         );
         let ali = Factors4::new(&self.aligning, Stiffness::Exponential, fz_kn, mu_y, k);
-        let u_lat = self.peaks.lateral.peak_u4(&lat, fz_kn);
-        let u_lon = self.peaks.longitudinal.peak_u4(&lon, fz_kn);
+        // Both tables span the same loads in as many intervals
+        // (PeakSlipTables::build): the lateral one's rows are theirs.
+        let rows = self.peaks.lateral.rows(fz_kn);
+        let u_lat = self.peaks.lateral.peak_u4(&lat, &rows);
+        let u_lon = self.peaks.longitudinal.peak_u4(&lon, &rows);
         // Peak slip u* / |B|, infinite where |B| < 1e-12 (as peak_slip):
         // there the normalised slip is 0 and B x = B s inf.
         let inf = F64x4::splat(f64::INFINITY);
