@@ -223,7 +223,7 @@ pub(super) struct Aux {
 
 /// The [`Aux`] quantities of [`rhs_with`] alone (they depend on the state
 /// only), the same bits without the rest of the right-hand side.
-#[inline]
+#[inline(always)]
 pub(super) fn aux_with<M: Math>(p: &SteeringParams, d: &Derived, x: &[f64; N]) -> Aux {
     let (theta_k, r, _) = universal_joint_with::<M>(d.cos_phi, x[TH]);
     let twist = theta_k - d.n * x[Y];
