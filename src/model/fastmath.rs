@@ -26,6 +26,13 @@ pub trait Math {
     fn atan(x: f64) -> f64;
     fn sin(x: f64) -> f64;
     fn sin_cos(x: f64) -> (f64, f64);
+    /// [`Math::sin_cos`] of four arguments: (sines, cosines), each lane
+    /// the bits of `sin_cos` of its argument.
+    #[inline(always)]
+    fn sin_cos4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        let v = x.map(Self::sin_cos);
+        (v.map(|v| v.0), v.map(|v| v.1))
+    }
     fn exp(x: f64) -> f64;
     fn tanh(x: f64) -> f64;
     /// atan2(y, x), the angle of (x, y) in (-pi, pi].
@@ -85,6 +92,11 @@ impl Math for Fast {
     #[inline(always)]
     fn sin_cos(x: f64) -> (f64, f64) {
         sin_cos(x)
+    }
+    #[inline(always)]
+    fn sin_cos4(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        let (s, c) = sin_cos4(F64x4(x));
+        (s.0, c.0)
     }
     #[inline(always)]
     fn exp(x: f64) -> f64 {
@@ -552,6 +564,43 @@ pub fn sin4(x: F64x4) -> F64x4 {
     F64x4::from_bits(v.to_bits().xor(sign))
 }
 
+/// [`sin_cos`] of four lanes, lane by lane the same bits: the kernel for
+/// all four when every lane is in its range, else [`sin_cos`] lane by lane
+/// (out of line: the rare case must not crowd the common one's registers).
+#[inline(always)]
+pub fn sin_cos4(x: F64x4) -> (F64x4, F64x4) {
+    let l = lanes4();
+    if !x.abs().lt(l.trig_fast_limit).all() {
+        return sin_cos4_by_lane(x);
+    }
+    let rounder = l.rounder;
+    let shifted = x * l.frac_2_pi + rounder;
+    let k = shifted - rounder;
+    let r = ((x - k * l.pio2_1) - k * l.pio2_2) - k * l.pio2_3;
+    let z = r * r;
+    let s = Ring::mul_plus(r * z, estrin6(&l.sin_s, z), r);
+    let c = Ring::mul_plus(z * z, estrin6(&l.cos_k, z), l.one - l.half * z);
+    let q = shifted.to_bits();
+    let odd = Mask4::from_low_bit(q);
+    let (sin_abs, cos_abs) = (odd.select(c, s), odd.select(s, c));
+    // As sin_cos: sin negated in quadrants 2 and 3, cos in 1 and 2, by
+    // the sign bit.
+    let two = U64x4::splat(2);
+    let sin_sign = (q & two).shift_left(62);
+    let cos_sign = (q.wrapping_add(U64x4::splat(1)) & two).shift_left(62);
+    (
+        F64x4::from_bits(sin_abs.to_bits().xor(sin_sign)),
+        F64x4::from_bits(cos_abs.to_bits().xor(cos_sign)),
+    )
+}
+
+#[cold]
+#[inline(never)]
+fn sin_cos4_by_lane(x: F64x4) -> (F64x4, F64x4) {
+    let v = x.0.map(sin_cos);
+    (F64x4(v.map(|v| v.0)), F64x4(v.map(|v| v.1)))
+}
+
 /// [`exp`] of four lanes, as [`sin4`].
 #[inline(always)]
 pub fn exp4(x: F64x4) -> F64x4 {
@@ -629,6 +678,36 @@ mod tests {
         assert!(worst(sin, f64::sin, 1e-300, 0.7, 1_000_000) <= 2.0);
         assert_eq!(sin_cos(1e6), 1e6f64.sin_cos());
         assert!(sin(f64::NAN).is_nan() && sin(f64::INFINITY).is_nan());
+    }
+
+    #[test]
+    fn four_lane_sin_cos_gives_the_scalar_bits() {
+        let check = |x: [f64; 4]| {
+            let (s, c) = sin_cos4(F64x4(x));
+            let (fs, fc) = Fast::sin_cos4(x);
+            let (ls, lc) = Libm::sin_cos4(x);
+            for l in 0..4 {
+                let (es, ec) = sin_cos(x[l]);
+                let bits = |v: f64| v.to_bits();
+                assert_eq!(
+                    (bits(s.0[l]), bits(c.0[l])),
+                    (bits(es), bits(ec)),
+                    "{}",
+                    x[l]
+                );
+                assert_eq!((bits(fs[l]), bits(fc[l])), (bits(es), bits(ec)), "{}", x[l]);
+                let (rs, rc) = x[l].sin_cos();
+                assert_eq!((bits(ls[l]), bits(lc[l])), (bits(rs), bits(rc)), "{}", x[l]);
+            }
+        };
+        // Every quadrant, both signs, zeros, and the libm fallbacks.
+        for k in -40..40 {
+            let a = k as f64 * 0.4 + 0.013;
+            check([a, -a, a * 0.5, a + std::f64::consts::FRAC_PI_2]);
+        }
+        check([0.0, -0.0, 1e-300, -3.0]);
+        check([0.3, 2e5, -1.0, 4.0]);
+        check([f64::NAN, 0.1, f64::INFINITY, -0.2]);
     }
 
     #[test]

@@ -272,6 +272,7 @@ impl Vehicle {
         u: &StepInputs,
         wheels: &WheelForces,
         ((s_roll, c_roll), (s_pitch, c_pitch)): ((f64, f64), (f64, f64)),
+        sin_cos_turret: (f64, f64),
     ) -> VehicleLoads {
         let p = &self.params;
         let d = &self.derived;
@@ -284,12 +285,8 @@ impl Vehicle {
             &d.ride.wheel_y_m,
         );
         let turret = x[idx::TURRET];
-        let recoil = RecoilOnHull::new(
-            &p.gun,
-            u.recoil_force_n,
-            M::sin_cos(turret),
-            p.ride.cg_height_m,
-        );
+        let recoil =
+            RecoilOnHull::new(&p.gun, u.recoil_force_n, sin_cos_turret, p.ride.cg_height_m);
         let aero = aero_drag_n(hp, vx);
         let gravity = &self.ground.gravity_m_s2;
         let rolling =
@@ -355,7 +352,8 @@ impl Vehicle {
         wheels: &WheelForces,
     ) -> Forces {
         let sin_cos_roll_pitch = (M::sin_cos(x[idx::ROLL]), M::sin_cos(x[idx::PITCH]));
-        let loads = self.vehicle_loads::<M>(x, u, wheels, sin_cos_roll_pitch);
+        let sin_cos_turret = M::sin_cos(x[idx::TURRET]);
+        let loads = self.vehicle_loads::<M>(x, u, wheels, sin_cos_roll_pitch, sin_cos_turret);
         Forces {
             normal_load_n: wheels.normal_load_n,
             tyre_lateral_force_n: wheels.tyre.fy_n,
@@ -385,6 +383,9 @@ impl Vehicle {
         let (vx, vy, yaw_rate) = (x[idx::VX], x[idx::VY], x[idx::YAW_RATE]);
         let wheel_z_m = four(x, idx::WHEEL_Z);
         let wheel_z_rate_m_s = four(x, idx::WHEEL_Z_RATE);
+        // The four angles' sines and cosines in one evaluation (the bits of
+        // four M::sin_cos).
+        let (sin, cos) = M::sin_cos4([x[idx::ROLL], x[idx::PITCH], x[idx::YAW], x[idx::TURRET]]);
         let body = BodyMotion {
             heave_m: x[idx::HEAVE],
             heave_rate_m_s: x[idx::HEAVE_RATE],
@@ -392,8 +393,8 @@ impl Vehicle {
             roll_rate_rad_s: x[idx::ROLL_RATE],
             pitch_rad: x[idx::PITCH],
             pitch_rate_rad_s: x[idx::PITCH_RATE],
-            sin_cos_roll: M::sin_cos(x[idx::ROLL]),
-            sin_cos_pitch: M::sin_cos(x[idx::PITCH]),
+            sin_cos_roll: (sin[0], cos[0]),
+            sin_cos_pitch: (sin[1], cos[1]),
         };
 
         // Ride, eqs. 1-5: the suspension's forces at the corners, each axle's
@@ -422,8 +423,13 @@ impl Vehicle {
         };
 
         // Handling, eqs. 14-17 (handling.rs, gun.rs).
-        let on_vehicle =
-            self.vehicle_loads::<M>(x, u, wheels, (body.sin_cos_roll, body.sin_cos_pitch));
+        let on_vehicle = self.vehicle_loads::<M>(
+            x,
+            u,
+            wheels,
+            (body.sin_cos_roll, body.sin_cos_pitch),
+            (sin[3], cos[3]),
+        );
         let yaw_acc = on_vehicle.moments.total_nm() * d.inv.hull_yaw_inertia_1_kg_m2;
 
         // The sprung body's heave, roll and pitch (eqs. 1-3) coupled to a_x
@@ -447,7 +453,7 @@ impl Vehicle {
             velocity_rates(a.accel_x_m_s2, a.accel_y_m_s2, vx, vy, yaw_rate);
         dx[idx::YAW_RATE] = yaw_acc;
         dx[idx::YAW] = yaw_rate;
-        (dx[idx::X], dx[idx::Y]) = earth_velocity(vx, vy, M::sin_cos(x[idx::YAW]));
+        (dx[idx::X], dx[idx::Y]) = earth_velocity(vx, vy, (sin[2], cos[2]));
         // The turret (gun.rs) turns relative to the hull, which yaws under it.
         dx[idx::TURRET] = x[idx::TURRET_RATE];
         dx[idx::TURRET_RATE] = on_vehicle.turret_torque_nm * d.inv.turret_inertia_1_kg_m2 - yaw_acc;
