@@ -274,6 +274,8 @@ static LANES4: Lanes4Constants = Lanes4Constants {
 /// its own, so that the loads of one kernel are not merged with
 /// another's into registers held (and spilled) across the whole caller;
 /// each constant stays a memory operand at its use.
+// The pointer is handed through, never read in the assembly: `nomem` holds.
+#[allow(clippy::pointers_in_nomem_asm_block)]
 #[inline(always)]
 fn lanes4() -> &'static Lanes4Constants {
     #[allow(unused_mut)]

@@ -103,6 +103,8 @@ impl PeakSlipTable {
         let s = fz_kn * F64x4::splat(self.inv_step_kn);
         let mut t = F64x4::splat(0.0);
         let mut k = [0; 4];
+        // Indexed: the iterator form costs 18 instructions per step more.
+        #[allow(clippy::needless_range_loop)]
         for i in 0..4 {
             k[i] = (s.0[i] as usize).min(PEAK_TABLE_INTERVALS - 1);
             t.0[i] = s.0[i] - k[i] as f64;

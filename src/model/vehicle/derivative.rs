@@ -266,7 +266,7 @@ impl Vehicle {
     /// with the turret drive's reaction. What the outputs need of the
     /// derivative, without the body and wheel equations.
     #[inline(always)]
-    pub(super) fn vehicle_loads<M: Math>(
+    pub(super) fn vehicle_loads(
         &self,
         x: &State,
         u: &StepInputs,
@@ -353,7 +353,7 @@ impl Vehicle {
     ) -> Forces {
         let sin_cos_roll_pitch = (M::sin_cos(x[idx::ROLL]), M::sin_cos(x[idx::PITCH]));
         let sin_cos_turret = M::sin_cos(x[idx::TURRET]);
-        let loads = self.vehicle_loads::<M>(x, u, wheels, sin_cos_roll_pitch, sin_cos_turret);
+        let loads = self.vehicle_loads(x, u, wheels, sin_cos_roll_pitch, sin_cos_turret);
         Forces {
             normal_load_n: wheels.normal_load_n,
             tyre_lateral_force_n: wheels.tyre.fy_n,
@@ -423,7 +423,7 @@ impl Vehicle {
         };
 
         // Handling, eqs. 14-17 (handling.rs, gun.rs).
-        let on_vehicle = self.vehicle_loads::<M>(
+        let on_vehicle = self.vehicle_loads(
             x,
             u,
             wheels,
