@@ -376,10 +376,25 @@ impl Vehicle {
         u: &StepInputs,
         tyres: Option<&WheelForces>,
     ) -> State {
+        let mut dx = State::zeros();
+        self.derivative_into::<M>(x, u, tyres, &mut dx);
+        dx
+    }
+
+    /// [`Vehicle::derivative_with`] written into `dx` in place (a stage of
+    /// the coupled step's array: no derivative built aside and copied).
+    #[inline(always)]
+    pub(super) fn derivative_into<M: Math>(
+        &self,
+        x: &State,
+        u: &StepInputs,
+        tyres: Option<&WheelForces>,
+        dx: &mut State,
+    ) {
         let p = &self.params;
         let d = &self.derived;
         let (r, hp) = (&p.ride, &p.handling);
-        let mut dx = State::zeros();
+        dx.fill(0.0);
         let (vx, vy, yaw_rate) = (x[idx::VX], x[idx::VY], x[idx::YAW_RATE]);
         let wheel_z_m = four(x, idx::WHEEL_Z);
         let wheel_z_rate_m_s = four(x, idx::WHEEL_Z_RATE);
@@ -506,6 +521,5 @@ impl Vehicle {
         for (i, acc) in spin.into_iter().enumerate() {
             dx[idx::OMEGA + i] = acc;
         }
-        dx
     }
 }

@@ -231,7 +231,7 @@ kernel! {
         wheels: &WheelForces,
         out: &mut State,
     ) -> () {
-        *out = v.derivative_with::<M>(x, u, Some(wheels));
+        v.derivative_into::<M>(x, u, Some(wheels), out);
     }
 }
 
