@@ -19,6 +19,14 @@
 //! are the step and the pieces of it that must stay out of line in the
 //! AVX2 copy (inlined into the scalar rest, the tyres' lanes are split into
 //! halves, a quarter more instructions).
+//!
+//! A generic helper the optimiser leaves out of line (a long `#[inline]`
+//! function, `std::array::from_fn`'s `core::array::try_from_fn` of a long
+//! body) is compiled once for the baseline and called from the AVX2 copy
+//! in SSE2 code: the model's per-wheel arrays are written out and such
+//! helpers are `#[inline(always)]`. `callgrind_annotate` of
+//! benchmarks/callgrind_step.sh's output on a build with symbols names any
+//! that remain.
 
 use super::derivative::{Forces, StepInputs, WheelForces};
 use super::{Inputs, State, StepError, Vehicle};
