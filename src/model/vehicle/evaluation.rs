@@ -29,9 +29,10 @@
 //! that remain.
 
 use super::derivative::{Forces, StepInputs, WheelForces};
-use super::{Inputs, State, StepError, Vehicle};
+use super::{Inputs, State, StepError, TyresAtState, Vehicle};
 #[allow(unused_imports)]
 use crate::model::fastmath::{Fast, Libm, Math};
+use crate::model::rollover::Stability;
 use crate::model::steering::{CoupledStage, Steering, SteeringConstants, SteeringParams};
 use crate::model::tyre::TyreLoads4;
 
@@ -252,9 +253,25 @@ kernel! {
 }
 
 kernel! {
-    /// The four tyres at `x` and the load-dependent part of the fast tyres.
-    tyres_and_loads<M>(v: &Vehicle, x: &State, steer_sin_cos: (f64, f64)) -> (WheelForces, Option<TyreLoads4>) {
-        v.wheels_with::<M>(x, steer_sin_cos.0, steer_sin_cos.1, None)
+    /// The four tyres at the vehicle's state and the load-dependent part of
+    /// the fast tyres, evaluated into its cache of them (the next step's
+    /// first stage) at the road-wheel angle `road_wheel_angle_bits` whose
+    /// sine and cosine are `steer_sin_cos`, with the gravity levers
+    /// `stability` there: written in place, not returned and copied.
+    tyres_at_state<M>(
+        v: &mut Vehicle,
+        steer_sin_cos: (f64, f64),
+        road_wheel_angle_bits: u64,
+        stability: Stability,
+    ) -> () {
+        let (wheels, loads) = v.wheels_with::<M>(&v.x, steer_sin_cos.0, steer_sin_cos.1, None);
+        v.tyres_now = TyresAtState {
+            valid: true,
+            road_wheel_angle_bits,
+            wheels,
+            loads,
+            stability: Some(stability),
+        };
     }
 }
 

@@ -8,7 +8,7 @@
 use super::derivative::{StepInputs, WheelForces};
 use super::evaluation as kernels;
 use super::inputs::INPUTS;
-use super::{idx, Inputs, Integrator, State, StepError, TipAxis, TyresAtState, Vehicle};
+use super::{idx, Inputs, Integrator, State, StepError, TipAxis, Vehicle};
 use crate::model::all_finite;
 use crate::model::fastmath::Math;
 use crate::model::gun::FiringState;
@@ -438,15 +438,8 @@ impl Vehicle {
         self.last_recoil_force_n = u.recoil_force_n;
         self.last_inputs = *inputs;
         self.time_s += dt_s;
-        let (wheels, loads) =
-            kernels::tyres_and_loads::run::<M>(self.derived.use_avx2, self, &self.x, sc);
-        self.tyres_now = TyresAtState {
-            valid: true,
-            road_wheel_angle_bits: u.road_wheel_angle_rad.to_bits(),
-            wheels,
-            loads,
-            stability: Some(after),
-        };
+        let angle_bits = u.road_wheel_angle_rad.to_bits();
+        kernels::tyres_at_state::run::<M>(self.derived.use_avx2, self, sc, angle_bits, after);
         // The tyres just evaluated at the new state carry its normal loads.
         self.summary.update(
             &self.x,
