@@ -544,14 +544,11 @@ pub fn atan_ratio4(y: F64x4, x: F64x4) -> F64x4 {
     r.copysign(y)
 }
 
-/// [`sin`] of four lanes, lane by lane the same bits: the kernel for all
-/// four when every lane is in its range, else [`sin`] lane by lane.
+/// The quadrant bits q (k mod 4 in the low bits) and sin, cos of the
+/// reduced argument, four lanes: [`quadrant`] and [`sin_cos_kernel`]'s
+/// operations lane by lane.
 #[inline(always)]
-pub fn sin4(x: F64x4) -> F64x4 {
-    let l = lanes4();
-    if !x.abs().lt(l.trig_fast_limit).all() {
-        return F64x4(x.0.map(sin));
-    }
+fn sin_cos_kernel4(l: &Lanes4Constants, x: F64x4) -> (U64x4, F64x4, F64x4) {
     let rounder = l.rounder;
     let shifted = x * l.frac_2_pi + rounder;
     let k = shifted - rounder;
@@ -560,6 +557,18 @@ pub fn sin4(x: F64x4) -> F64x4 {
     let s = Ring::mul_plus(r * z, estrin6(&l.sin_s, z), r);
     let c = Ring::mul_plus(z * z, estrin6(&l.cos_k, z), l.one - l.half * z);
     let q = shifted.to_bits();
+    (q, s, c)
+}
+
+/// [`sin`] of four lanes, lane by lane the same bits: the kernel for all
+/// four when every lane is in its range, else [`sin`] lane by lane.
+#[inline(always)]
+pub fn sin4(x: F64x4) -> F64x4 {
+    let l = lanes4();
+    if !x.abs().lt(l.trig_fast_limit).all() {
+        return F64x4(x.0.map(sin));
+    }
+    let (q, s, c) = sin_cos_kernel4(l, x);
     let v = Mask4::from_low_bit(q).select(c, s);
     // Quadrants 2 and 3 negate: bit 1 of q into the sign bit.
     let sign = (q & U64x4::splat(2)).shift_left(62);
@@ -575,14 +584,7 @@ pub fn sin_cos4(x: F64x4) -> (F64x4, F64x4) {
     if !x.abs().lt(l.trig_fast_limit).all() {
         return sin_cos4_by_lane(x);
     }
-    let rounder = l.rounder;
-    let shifted = x * l.frac_2_pi + rounder;
-    let k = shifted - rounder;
-    let r = ((x - k * l.pio2_1) - k * l.pio2_2) - k * l.pio2_3;
-    let z = r * r;
-    let s = Ring::mul_plus(r * z, estrin6(&l.sin_s, z), r);
-    let c = Ring::mul_plus(z * z, estrin6(&l.cos_k, z), l.one - l.half * z);
-    let q = shifted.to_bits();
+    let (q, s, c) = sin_cos_kernel4(l, x);
     let odd = Mask4::from_low_bit(q);
     let (sin_abs, cos_abs) = (odd.select(c, s), odd.select(s, c));
     // As sin_cos: sin negated in quadrants 2 and 3, cos in 1 and 2, by
