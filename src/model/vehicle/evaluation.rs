@@ -19,11 +19,20 @@
 //! are the step and the pieces of it that must stay out of line in the
 //! AVX2 copy (inlined into the scalar rest, the tyres' lanes are split into
 //! halves, a quarter more instructions).
+//!
+//! A generic helper the optimiser leaves out of line (a long `#[inline]`
+//! function, `std::array::from_fn`'s `core::array::try_from_fn` of a long
+//! body) is compiled once for the baseline and called from the AVX2 copy
+//! in SSE2 code: the model's per-wheel arrays are written out and such
+//! helpers are `#[inline(always)]`. `callgrind_annotate` of
+//! benchmarks/callgrind_step.sh's output on a build with symbols names any
+//! that remain.
 
 use super::derivative::{Forces, StepInputs, WheelForces};
-use super::{Inputs, State, StepError, Vehicle};
+use super::{Inputs, State, StepError, TyresAtState, Vehicle};
 #[allow(unused_imports)]
 use crate::model::fastmath::{Fast, Libm, Math};
+use crate::model::rollover::Stability;
 use crate::model::steering::{CoupledStage, Steering, SteeringConstants, SteeringParams};
 use crate::model::tyre::TyreLoads4;
 
@@ -231,7 +240,7 @@ kernel! {
         wheels: &WheelForces,
         out: &mut State,
     ) -> () {
-        *out = v.derivative_with::<M>(x, u, Some(wheels));
+        v.derivative_into::<M>(x, u, Some(wheels), out);
     }
 }
 
@@ -244,9 +253,25 @@ kernel! {
 }
 
 kernel! {
-    /// The four tyres at `x` and the load-dependent part of the fast tyres.
-    tyres_and_loads<M>(v: &Vehicle, x: &State, steer_sin_cos: (f64, f64)) -> (WheelForces, Option<TyreLoads4>) {
-        v.wheels_with::<M>(x, steer_sin_cos.0, steer_sin_cos.1, None)
+    /// The four tyres at the vehicle's state and the load-dependent part of
+    /// the fast tyres, evaluated into its cache of them (the next step's
+    /// first stage) at the road-wheel angle `road_wheel_angle_bits` whose
+    /// sine and cosine are `steer_sin_cos`, with the gravity levers
+    /// `stability` there: written in place, not returned and copied.
+    tyres_at_state<M>(
+        v: &mut Vehicle,
+        steer_sin_cos: (f64, f64),
+        road_wheel_angle_bits: u64,
+        stability: Stability,
+    ) -> () {
+        let (wheels, loads) = v.wheels_with::<M>(&v.x, steer_sin_cos.0, steer_sin_cos.1, None);
+        v.tyres_now = TyresAtState {
+            valid: true,
+            road_wheel_angle_bits,
+            wheels,
+            loads,
+            stability: Some(stability),
+        };
     }
 }
 
