@@ -46,9 +46,10 @@ use crate::model::vehicle::{SERIAL_GROUND_LEN, SERIAL_STATE_LEN};
 use crate::model::Vehicle;
 
 pub const MAGIC: &[u8; 8] = b"AVFMUST\0";
-/// 4: the model state carries the ground it stands on (the road inputs of
-/// its last step); version 3 did not, and is refused.
-pub const FORMAT_VERSION: u32 = 4;
+/// 5: the model state carries the held drive torque (the straight-running
+/// trim's, which depends on the start inputs' ground); version 4 did not
+/// (nor version 3 the ground the state stands on), and is refused.
+pub const FORMAT_VERSION: u32 = 5;
 /// Magic, version, total length.
 const HEADER_LEN: usize = 8 + 4 + 8;
 const CHECKSUM_LEN: usize = 8;
@@ -245,7 +246,8 @@ fn deserialize_reason(
     if version < FORMAT_VERSION {
         return Err(e(format!(
             "format version {version} is an older release's (this FMU reads version {FORMAT_VERSION} only: \
-             since version 4 a state carries the ground it stands on); take the state again with this FMU"
+             since version 5 a state carries the held drive torque of its trim, since version 4 the ground it \
+             stands on); take the state again with this FMU"
         )));
     }
     if version != FORMAT_VERSION {

@@ -70,6 +70,20 @@ impl Vehicle {
         let o = self.outputs();
         let t = self.time_s();
         let snap = 1e-9 * p.sim.step_s;
+        // The held torque is a trim's (within the engine's range, which
+        // the trim never leaves) or the static start's estimate.
+        let cruise = self.cruise_torque_nm();
+        let max = p.powertrain.max_drive_torque_nm;
+        if !(-crate::model::powertrain::ENGINE_BRAKE_FRACTION * max..=max).contains(&cruise) {
+            return refuse(
+                "held drive torque (N m)",
+                cruise,
+                format!(
+                    "outside the engine's range [-{}, {max}] N m",
+                    crate::model::powertrain::ENGINE_BRAKE_FRACTION * max
+                ),
+            );
+        }
         if !o.tipped_over {
             // The step's own criterion (its tip-over test, through the same
             // derived geometry): a state whose whole centre of gravity is
@@ -286,10 +300,11 @@ mod tests {
 
     /// Serial positions after the vehicle and steering states
     /// (`Vehicle::write_state`): last shot start, shots fired, recoil force,
-    /// AFS angle, turret bearing, four brake torques.
+    /// held drive torque, AFS angle, turret bearing, four brake torques.
     const FIRING: usize = 1 + idx::LEN + STEERING_STATE_LEN;
-    const BEARING: usize = FIRING + 4;
-    const BRAKE_FL: usize = FIRING + 5;
+    const CRUISE: usize = FIRING + 3;
+    const BEARING: usize = FIRING + 5;
+    const BRAKE_FL: usize = FIRING + 6;
 
     fn running_vehicle() -> (Vehicle, [f64; SERIAL_STATE_LEN]) {
         let mut v = Vehicle::new(VehicleParams::default(), &Inputs::default()).unwrap();
@@ -322,6 +337,14 @@ mod tests {
         assert!(refused(|s| s[BRAKE_FL] = -5000.0)
             .quantity
             .starts_with("brake_torque_nm"));
+    }
+
+    #[test]
+    fn a_held_torque_beyond_the_engine_is_refused() {
+        assert_eq!(
+            refused(|s| s[CRUISE] = 1e5).quantity,
+            "held drive torque (N m)"
+        );
     }
 
     #[test]

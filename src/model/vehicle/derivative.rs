@@ -336,7 +336,7 @@ impl Vehicle {
         let speed_error = p.sim.initial_speed_m_s - vx;
         let (drive, saturated) = drive_torque_nm(
             &p.powertrain,
-            self.derived.cruise_torque_nm,
+            self.cruise_torque_nm,
             speed_error,
             x[idx::SPEED_INTEGRAL],
             vx,

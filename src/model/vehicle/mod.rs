@@ -33,6 +33,7 @@ mod params;
 mod state;
 mod step;
 mod summary;
+mod trim;
 
 pub use crate::model::handling::YawMoments;
 pub use error::{StepError, TipAxis};
@@ -42,6 +43,7 @@ pub use outputs::Outputs;
 pub use params::{sim_param, ModelParam, SimParams, VehicleParams};
 pub use state::{idx, State, GROUND_INPUTS, NO_TIP_OVER_S, SERIAL_GROUND_LEN, SERIAL_STATE_LEN};
 pub use summary::RunningSummary;
+pub use trim::{StartTrim, MAX_TRIM_ITERATIONS, TRIM_TOLERANCE};
 
 use crate::model::ground::Ground;
 use crate::model::gun::FiringState;
@@ -78,8 +80,15 @@ pub struct Vehicle {
     /// [`check_inputs`].
     checked_inputs: Option<Inputs>,
     /// The ground the state stands on: that of the last step's inputs
-    /// (a level, flat road before the first step).
+    /// (before the first step, the start inputs' when the vehicle starts at
+    /// its trim, else a level, flat road).
     ground: Ground,
+    /// The held (cruise) drive torque on the front axle, N m: the one that
+    /// holds the initial speed at the straight-running trim (trim.rs), or
+    /// the static estimate ([`Derived`]) at a static start.
+    cruise_torque_nm: f64,
+    /// How the vehicle started (not part of the dynamic state).
+    start_trim: StartTrim,
 }
 
 /// The four tyres at the vehicle's current state, the front wheels steered
@@ -209,30 +218,59 @@ impl Vehicle {
         };
         x[idx::TURRET] = bearing;
         let steering = Steering::new(&params.steering);
-        let mut summary = RunningSummary::default();
-        summary.update(
-            &x,
-            &derived.normal_loads_n(&params, &x, &Ground::default()),
-            0.0,
-            0.0,
-        );
         let afs = inputs.afs_road_wheel_angle_rad;
         let delta0 = steering.road_wheel_angle_rad() + if afs.is_finite() { afs } else { 0.0 };
         let mut vehicle = Self {
             x,
-            summary,
             ..Self::fresh(params, derived, steering, inputs)
         };
-        // The tyres start in their steady state: the lagged slips are the
-        // kinematic ones (V_s / V), so the start is the same with and
-        // without relaxation.
+        // The static start: the tyres in their steady state, the lagged
+        // slips the kinematic ones (V_s / V), so the start is the same with
+        // and without relaxation. The trim starts from it.
         let (s, c) = delta0.sin_cos();
-        let v = vehicle.slip_velocities(&vehicle.x, s, c);
-        for (i, (vsy, vsx, speed)) in v.into_iter().enumerate() {
-            vehicle.x[idx::LAG_LATERAL + i] = tyre_relaxation::steady_slip(vsy, speed);
-            vehicle.x[idx::LAG_LONGITUDINAL + i] = tyre_relaxation::steady_slip(vsx, speed);
+        vehicle.set_lags_kinematic(s, c, true, true);
+        vehicle.start_trim = vehicle.trim(inputs);
+        if matches!(vehicle.start_trim, StartTrim::Trimmed { .. }) {
+            // A direction without relaxation has no lag rate: its lags are
+            // kept at the trim's kinematic slips.
+            let t = &vehicle.params.tyre;
+            let (lat, long) = (
+                t.lateral_relaxation_length_m == 0.0,
+                t.longitudinal_relaxation_length_m == 0.0,
+            );
+            vehicle.set_lags_kinematic(s, c, lat, long);
         }
+        let loads = vehicle
+            .derived
+            .normal_loads_n(&vehicle.params, &vehicle.x, &vehicle.ground);
+        vehicle.summary.update(&vehicle.x, &loads, 0.0, 0.0);
         vehicle
+    }
+
+    /// Sets the lagged slips (lateral, longitudinal, as chosen) to the
+    /// kinematic ones at the state, the front wheels steered by the angle
+    /// of sine `s` and cosine `c`.
+    fn set_lags_kinematic(&mut self, s: f64, c: f64, lateral: bool, longitudinal: bool) {
+        let v = self.slip_velocities(&self.x, s, c);
+        for (i, (vsy, vsx, speed)) in v.into_iter().enumerate() {
+            if lateral {
+                self.x[idx::LAG_LATERAL + i] = tyre_relaxation::steady_slip(vsy, speed);
+            }
+            if longitudinal {
+                self.x[idx::LAG_LONGITUDINAL + i] = tyre_relaxation::steady_slip(vsx, speed);
+            }
+        }
+    }
+
+    /// How the vehicle started: at its straight-running trim, or at the
+    /// static start and why.
+    pub fn start_trim(&self) -> StartTrim {
+        self.start_trim
+    }
+
+    /// The held drive torque on the front axle, N m (trim.rs).
+    pub fn cruise_torque_nm(&self) -> f64 {
+        self.cruise_torque_nm
     }
 
     /// Every field of a vehicle at time 0 before its initial conditions:
@@ -244,6 +282,7 @@ impl Vehicle {
         steering: Steering,
         inputs: &Inputs,
     ) -> Self {
+        let cruise_torque_nm = derived.cruise_torque_nm;
         Self {
             steering,
             params,
@@ -258,6 +297,8 @@ impl Vehicle {
             tyres_now: TyresAtState::default(),
             checked_inputs: None,
             ground: Ground::default(),
+            cruise_torque_nm,
+            start_trim: StartTrim::StaticInputs,
         }
     }
 

@@ -49,12 +49,13 @@ pub mod idx {
 pub type State = SVector<f64, { idx::LEN }>;
 
 /// Number of f64 values in [`Vehicle::write_state`]: time, the integrated
-/// state, the steering state, the firing memory and last recoil force (3),
+/// state, the steering state, the firing memory, last recoil force and the
+/// held drive torque (4),
 /// the inputs of the last step that outputs depend on (6), the running
 /// summary and the tip-over time (1). The ground the state stands on is
 /// written apart ([`Vehicle::write_ground`], [`SERIAL_GROUND_LEN`]).
 pub const SERIAL_STATE_LEN: usize =
-    1 + idx::LEN + STEERING_STATE_LEN + 3 + 6 + RunningSummary::LEN + 1;
+    1 + idx::LEN + STEERING_STATE_LEN + 4 + 6 + RunningSummary::LEN + 1;
 
 /// Number of f64 values in [`Vehicle::write_ground`].
 pub const SERIAL_GROUND_LEN: usize = GROUND_INPUTS.len();
@@ -136,6 +137,7 @@ impl Vehicle {
         put(self.firing.last_shot_start_s);
         put(f64::from(self.firing.shots_fired));
         put(self.last_recoil_force_n);
+        put(self.cruise_torque_nm);
         let li = &self.last_inputs;
         put(li.afs_road_wheel_angle_rad);
         put(li.turret_bearing_rad);
@@ -184,6 +186,7 @@ impl Vehicle {
         self.firing.last_shot_start_s = next();
         self.firing.shots_fired = next() as u32;
         self.last_recoil_force_n = next();
+        self.cruise_torque_nm = next();
         self.last_inputs.afs_road_wheel_angle_rad = next();
         self.last_inputs.turret_bearing_rad = next();
         for i in 0..4 {

@@ -168,7 +168,7 @@ impl Vehicle {
     /// The driver's input the steering takes: the hand torque in hands-off
     /// mode, else the steering-wheel angle.
     #[inline(always)]
-    fn driver_input(&self, inputs: &Inputs) -> f64 {
+    pub(super) fn driver_input(&self, inputs: &Inputs) -> f64 {
         if self.params.steering.is_hands_off() {
             inputs.steering_wheel_torque_nm
         } else {
