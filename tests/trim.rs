@@ -17,7 +17,7 @@ fn trimmed(p: &VehicleParams, u: &Inputs) -> Vehicle {
             iterations,
             scaled_residual,
         } => {
-            assert!(iterations <= 12, "{iterations} Newton iterations");
+            assert!(iterations <= 24, "{iterations} Newton iterations");
             assert!(
                 scaled_residual <= 1e-12,
                 "scaled residual {scaled_residual:e}"

@@ -37,8 +37,8 @@ use nalgebra::{SMatrix, SVector};
 /// What the trim solves for: at most the body's two positions, four
 /// wheel heights, four spins, eight lagged slips and the drive torque.
 const MAX_UNKNOWNS: usize = 19;
-/// Newton's iterations before the trim gives up.
-pub const MAX_TRIM_ITERATIONS: usize = 12;
+/// Newton's (chord) iterations before the trim gives up.
+pub const MAX_TRIM_ITERATIONS: usize = 24;
 /// The largest component of the derivative at the trim, each divided by its
 /// scale ([`residual_scale`]), that counts as zero: rounding in the forces
 /// (1e5 N to 1e-16) is some 1e-15 of them.
@@ -183,23 +183,31 @@ impl Vehicle {
         let mut r = residual(self);
         let mut best = (r.amax(), self.x, self.cruise_torque_nm);
         let mut iterations = 0;
+        // The chord method: one Jacobian serves while each iterate at least
+        // halves the residual (the static start is close: the steps are
+        // then residual evaluations only), a new one when it does not.
+        let mut lu = None;
+        let mut previous = best.0;
         while iterations < MAX_TRIM_ITERATIONS && best.0 > 0.0 {
             iterations += 1;
-            // Forward differences: the Jacobian's error slows Newton's
-            // convergence, never its limit (the residual is exact).
-            let mut jac = SMatrix::<f64, MAX_UNKNOWNS, MAX_UNKNOWNS>::identity();
-            for (j, &q) in unknowns.iter().enumerate() {
-                let h = 1e-7 * self.unknown_scale(q).max(self.unknown(q).abs());
-                let saved = self.unknown(q);
-                self.set_unknown(q, saved + h);
-                let step = self.unknown(q) - saved;
-                let rj = residual(self);
-                self.set_unknown(q, saved);
-                for k in 0..n {
-                    jac[(k, j)] = (rj[k] - r[k]) / step;
+            let factors = lu.get_or_insert_with(|| {
+                // Forward differences: the Jacobian's error slows the
+                // convergence, never its limit (the residual is exact).
+                let mut jac = SMatrix::<f64, MAX_UNKNOWNS, MAX_UNKNOWNS>::identity();
+                for (j, &q) in unknowns.iter().enumerate() {
+                    let h = 1e-7 * self.unknown_scale(q).max(self.unknown(q).abs());
+                    let saved = self.unknown(q);
+                    self.set_unknown(q, saved + h);
+                    let step = self.unknown(q) - saved;
+                    let rj = residual(self);
+                    self.set_unknown(q, saved);
+                    for k in 0..n {
+                        jac[(k, j)] = (rj[k] - r[k]) / step;
+                    }
                 }
-            }
-            let Some(delta) = jac.lu().solve(&r) else {
+                jac.lu()
+            });
+            let Some(delta) = factors.solve(&r) else {
                 break;
             };
             for (j, &q) in unknowns.iter().enumerate() {
@@ -216,6 +224,10 @@ impl Vehicle {
                 // At the rounding floor: no further iterate does better.
                 break;
             }
+            if size > 0.5 * previous {
+                lu = None;
+            }
+            previous = size;
         }
         (self.x, self.cruise_torque_nm) = (best.1, best.2);
         let scaled_residual = self.scaled_residual(&self.x, &u);
