@@ -40,8 +40,17 @@ fn static_tyre_loads_sum_to_the_weight() {
     let front_body = 2.0 * l[0] - 2.0 * p.ride.wheel_mass_kg * GRAVITY_M_S2;
     let expect = body * p.ride.cg_to_rear_axle_m / p.ride.wheelbase_m();
     assert!((front_body - expect).abs() < 1e-9 * body);
-    // And the outputs at t = 0 report exactly those loads.
-    assert_eq!(v.outputs().normal_load_n, l);
+    // The outputs at a static start (one the trim does not take: braked)
+    // report exactly those loads; at the trimmed start they carry the
+    // same weight, shifted by the drag's pitch moment (tests/trim.rs).
+    let braked = Inputs {
+        brake_torque_nm: [1.0; 4],
+        ..Inputs::default()
+    };
+    let s = Vehicle::new(p.clone(), &braked).unwrap();
+    assert_eq!(s.outputs().normal_load_n, l);
+    let trimmed: f64 = v.outputs().normal_load_n.iter().sum();
+    assert!((trimmed - weight).abs() < 1e-9 * weight);
 }
 
 #[test]

@@ -84,6 +84,14 @@ impl Vehicle {
                 ),
             );
         }
+        let (residual, rounding) = self.trim_residual_is_rounding();
+        if !rounding {
+            return refuse(
+                "trim residual (scaled)",
+                residual,
+                "larger than a trim leaves (its tolerance), or nonzero in dX/dt or dY/dt".into(),
+            );
+        }
         if !o.tipped_over {
             // The step's own criterion (its tip-over test, through the same
             // derived geometry): a state whose whole centre of gravity is

@@ -496,6 +496,8 @@ impl Vehicle {
         for (i, acc) in spin.into_iter().enumerate() {
             dx[idx::OMEGA + i] = acc;
         }
-        dx
+        // Less the rounding residual at the trim (zero at a static start;
+        // x - 0.0 is x to the bit): trim.rs.
+        dx - self.trim_residual
     }
 }

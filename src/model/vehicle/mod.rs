@@ -89,6 +89,24 @@ pub struct Vehicle {
     cruise_torque_nm: f64,
     /// How the vehicle started (not part of the dynamic state).
     start_trim: StartTrim,
+    /// The derivative's rounding residual at the trim (zero in dX/dt, dY/dt,
+    /// and everywhere at a static start), which the derivative subtracts:
+    /// the trim is then the step's equilibrium to the bit (trim.rs).
+    trim_residual: State,
+    /// The last step, if it left every state the derivative reads
+    /// unchanged to the bit: the next one with the same inputs and step
+    /// repeats it (step.rs). A cache: never serialized, rebuilt by a step.
+    rest_step: Option<RestStep>,
+}
+
+/// A step that changed nothing the derivative reads: what it added to the
+/// earth-frame position, and what it was taken with.
+#[derive(Clone, Copy, Debug)]
+struct RestStep {
+    increment_x_m: f64,
+    increment_y_m: f64,
+    dt_bits: u64,
+    inputs: Inputs,
 }
 
 /// The four tyres at the vehicle's current state, the front wheels steered
@@ -299,6 +317,8 @@ impl Vehicle {
             ground: Ground::default(),
             cruise_torque_nm,
             start_trim: StartTrim::StaticInputs,
+            trim_residual: State::zeros(),
+            rest_step: None,
         }
     }
 

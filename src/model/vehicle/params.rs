@@ -39,7 +39,14 @@ param_struct! {
             evaluation: Evaluation = Evaluation::Fast,
             /// How the vehicle and the steering are advanced together over
             /// a step (not an FMU parameter).
-            integrator: Integrator = Integrator::CoupledWideRk2
+            integrator: Integrator = Integrator::CoupledWideRk2,
+            /// Whether a step at the trim's exact equilibrium (the last
+            /// step changed no state the derivative reads, to the bit, and
+            /// the inputs and the step are the same) is replaced by the
+            /// increment of X and Y it would compute (step.rs). It gives
+            /// the same bits either way: the switch is for the tests that
+            /// prove it (not an FMU parameter).
+            skip_rest_steps: bool = true
         }
         /// Initial forward speed, m/s: the throttle is held at its cruise
         /// torque (and the optional governor's set speed). Default 40 km/h,

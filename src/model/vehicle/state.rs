@@ -51,11 +51,12 @@ pub type State = SVector<f64, { idx::LEN }>;
 /// Number of f64 values in [`Vehicle::write_state`]: time, the integrated
 /// state, the steering state, the firing memory, last recoil force and the
 /// held drive torque (4),
-/// the inputs of the last step that outputs depend on (6), the running
+/// the inputs of the last step that outputs depend on (6), the trim's
+/// rounding residual the derivative subtracts (one per state), the running
 /// summary and the tip-over time (1). The ground the state stands on is
 /// written apart ([`Vehicle::write_ground`], [`SERIAL_GROUND_LEN`]).
 pub const SERIAL_STATE_LEN: usize =
-    1 + idx::LEN + STEERING_STATE_LEN + 4 + 6 + RunningSummary::LEN + 1;
+    1 + idx::LEN + STEERING_STATE_LEN + 4 + 6 + idx::LEN + RunningSummary::LEN + 1;
 
 /// Number of f64 values in [`Vehicle::write_ground`].
 pub const SERIAL_GROUND_LEN: usize = GROUND_INPUTS.len();
@@ -142,6 +143,7 @@ impl Vehicle {
         put(li.afs_road_wheel_angle_rad);
         put(li.turret_bearing_rad);
         li.brake_torque_nm.iter().for_each(|&v| put(v));
+        self.trim_residual.iter().for_each(|&v| put(v));
         self.summary.values().iter().for_each(|&v| put(v));
         put(self.tip_over_time_s.unwrap_or(NO_TIP_OVER_S));
     }
@@ -192,11 +194,15 @@ impl Vehicle {
         for i in 0..4 {
             self.last_inputs.brake_torque_nm[i] = next();
         }
+        for i in 0..idx::LEN {
+            self.trim_residual[i] = next();
+        }
         for _ in 0..RunningSummary::LEN {
             next();
         }
         self.summary = summary;
         self.tyres_now.valid = false;
+        self.rest_step = None;
         let tip_over = next();
         self.tip_over_time_s = (tip_over != NO_TIP_OVER_S).then_some(tip_over);
         Ok(())
@@ -216,6 +222,7 @@ impl Vehicle {
     pub fn read_ground(&mut self, values: &[f64; SERIAL_GROUND_LEN]) -> Result<(), StepError> {
         self.ground = ground_of(values)?;
         self.tyres_now.valid = false;
+        self.rest_step = None;
         Ok(())
     }
 }

@@ -132,6 +132,9 @@ impl Vehicle {
         dt_s: f64,
         inputs: &Inputs,
     ) -> Result<(), StepError> {
+        if self.repeat_rest_step(dt_s, inputs) {
+            return Ok(());
+        }
         // The ground of these inputs acts over this step; tyres evaluated
         // on another are stale. A step that fails leaves the old ground.
         let saved_ground = self.ground;
@@ -150,6 +153,39 @@ impl Vehicle {
             self.ground = saved_ground;
         }
         stepped
+    }
+
+    /// At an exact equilibrium of the step (the last step changed no state
+    /// the derivative reads, to the bit), a step with the same inputs and
+    /// length computes the same stages from the same bits, so it is
+    /// replaced by what it would do: X and Y advance by the last step's
+    /// increments, the clock by the step, the running summary as a step
+    /// updates it. Not when a shot or its pulse falls in the step (the
+    /// recoil depends on the clock). Returns whether it did.
+    #[inline(always)]
+    fn repeat_rest_step(&mut self, dt_s: f64, inputs: &Inputs) -> bool {
+        let Some(rest) = self.rest_step else {
+            return false;
+        };
+        let repeats = rest.dt_bits == dt_s.to_bits()
+            && !inputs.fire_trigger
+            && self.recoil_cycle_end_s().is_none()
+            && same_bits(&rest.inputs, inputs);
+        if !repeats {
+            self.rest_step = None;
+            return false;
+        }
+        self.x[idx::X] += rest.increment_x_m;
+        self.x[idx::Y] += rest.increment_y_m;
+        self.time_s += dt_s;
+        self.last_recoil_force_n = 0.0;
+        self.summary.update(
+            &self.x,
+            &self.tyres_now.wheels.normal_load_n,
+            self.time_s,
+            dt_s,
+        );
+        true
     }
 
     /// The front tyres' moments about the steering axes, N m: their
@@ -251,9 +287,9 @@ impl Vehicle {
         );
         let k4 =
             kernels::derivative::run::<M>(self.derived.use_avx2, self, &(x0 + k3 * dt_s), &u, sc);
-        let x1 = x0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0);
+        let increment = (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0);
         // The steering has not moved since u's angle was taken.
-        self.commit_step::<M>(x1, dt_s, &u, sc, inputs, saved)
+        self.commit_step::<M>(increment, dt_s, &u, sc, inputs, saved)
     }
 
     /// The coupled integrators ([`Integrator::CoupledWideRk2`] and the
@@ -371,7 +407,7 @@ impl Vehicle {
         for (ki, bi) in k.iter().zip(&rk.b).skip(1) {
             sum += *ki * *bi;
         }
-        let x1 = x0 + sum * dt_s;
+        let increment = sum * dt_s;
         let end_angle = self.road_wheel_angle_rad(inputs);
         let sc1 = if end_angle.to_bits() == angle0.to_bits() {
             sc0
@@ -382,10 +418,10 @@ impl Vehicle {
             road_wheel_angle_rad: end_angle,
             ..u0
         };
-        self.commit_step::<M>(x1, dt_s, &u1, sc1, inputs, saved)
+        self.commit_step::<M>(increment, dt_s, &u1, sc1, inputs, saved)
     }
 
-    /// The end of a step to `x1` with the inputs `u` (the road-wheel angle
+    /// The end of a step by `increment` with the inputs `u` (the road-wheel angle
     /// of the steering's new state, sine and cosine `sc`): the checks for
     /// divergence and tip-over that roll the step back to the saved
     /// steering and firing state, the tyres at the new state (the next
@@ -393,7 +429,7 @@ impl Vehicle {
     #[inline(always)]
     fn commit_step<M: Math>(
         &mut self,
-        x1: State,
+        increment: State,
         dt_s: f64,
         u: &StepInputs,
         sc: (f64, f64),
@@ -401,6 +437,7 @@ impl Vehicle {
         saved: (Steering, FiringState),
     ) -> Result<(), StepError> {
         let x0 = &self.x;
+        let x1 = x0 + increment;
         let steering_ok = all_finite(&self.steering.state());
         if !all_finite(x1.as_slice()) || !steering_ok {
             (self.steering, self.firing) = saved;
@@ -434,6 +471,23 @@ impl Vehicle {
                 lever_m: after.lever_m[edge as usize],
             });
         }
+        // An exact equilibrium of the step: nothing the derivative reads
+        // moved (the state but X and Y, the steering, the firing memory)
+        // and no recoil acted. Checked state first: a transient step fails
+        // at its first component.
+        let at_rest = self.params.sim.skip_rest_steps
+            && (0..idx::LEN)
+                .all(|i| i == idx::X || i == idx::Y || x1[i].to_bits() == x0[i].to_bits())
+            && u.recoil_force_n == 0.0
+            && same_f64_bits(&self.steering.state(), &saved.0.state())
+            && self.firing.shots_fired == saved.1.shots_fired
+            && self.firing.last_shot_start_s.to_bits() == saved.1.last_shot_start_s.to_bits();
+        self.rest_step = at_rest.then_some(super::RestStep {
+            increment_x_m: increment[idx::X],
+            increment_y_m: increment[idx::Y],
+            dt_bits: dt_s.to_bits(),
+            inputs: *inputs,
+        });
         self.x = x1;
         self.last_recoil_force_n = u.recoil_force_n;
         self.last_inputs = *inputs;
@@ -456,6 +510,18 @@ impl Vehicle {
         );
         Ok(())
     }
+}
+
+/// Whether two inputs are the same to the bit (0 and -0 differ).
+fn same_bits(a: &Inputs, b: &Inputs) -> bool {
+    INPUTS
+        .iter()
+        .all(|spec| spec.value(a).to_bits() == spec.value(b).to_bits())
+}
+
+/// Whether two slices hold the same bits.
+fn same_f64_bits(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
 }
 
 /// Rejects inputs outside their declared ranges (NaN and infinities

@@ -232,6 +232,10 @@ impl Vehicle {
         (self.x, self.cruise_torque_nm) = (best.1, best.2);
         let scaled_residual = self.scaled_residual(&self.x, &u);
         if best.0 <= TRIM_TOLERANCE && scaled_residual <= TRIM_TOLERANCE {
+            let mut residual = self.straight_running_derivative(&self.x, &u);
+            residual[idx::X] = 0.0;
+            residual[idx::Y] = 0.0;
+            self.trim_residual = residual;
             StartTrim::Trimmed {
                 iterations,
                 scaled_residual,
@@ -331,6 +335,89 @@ mod unknowns {
         }
         pub(super) fn iter(&self) -> std::slice::Iter<'_, Unknown> {
             self.items[..self.len].iter()
+        }
+    }
+}
+
+impl Vehicle {
+    /// The derivative's rounding residual at the trim that the derivative
+    /// subtracts (zero at a static start), in the units of each state's rate.
+    pub fn trim_residual(&self) -> &State {
+        &self.trim_residual
+    }
+
+    /// The largest component of [`Vehicle::trim_residual`] over its scale,
+    /// and whether the residual is one a trim leaves: within
+    /// [`TRIM_TOLERANCE`] of its scale, zero in dX/dt and dY/dt.
+    pub fn trim_residual_is_rounding(&self) -> (f64, bool) {
+        let scale = residual_scale(self);
+        let largest = (0..idx::LEN)
+            .map(|i| (self.trim_residual[i] / scale[i]).abs())
+            .fold(0.0, f64::max);
+        let positions_free = self.trim_residual[idx::X] == 0.0 && self.trim_residual[idx::Y] == 0.0;
+        (largest, largest <= TRIM_TOLERANCE && positions_free)
+    }
+}
+
+impl Vehicle {
+    /// Whether the last step was an exact equilibrium of the step, so that
+    /// the next one, with the same inputs and length, repeats it without
+    /// evaluating the model (step.rs).
+    pub fn repeats_next_step(&self) -> bool {
+        self.rest_step.is_some()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::VehicleParams;
+
+    /// The earth-frame position enters nothing a step evaluates: moved
+    /// far, the derivative, the tyres (and so the steering's aligning
+    /// moment) and the tip-over levers keep their bits, in a transient
+    /// (steered, just after a shot) as at the trim.
+    #[test]
+    fn the_position_enters_no_evaluation() {
+        let mut p = VehicleParams::default();
+        p.sim.initial_speed_m_s = 60.0 / 3.6;
+        let mut u = Inputs {
+            turret_bearing_rad: 1.0,
+            ..Inputs::default()
+        };
+        let mut v = Vehicle::new(p, &u).unwrap();
+        v.advance_to(0.2, &u).unwrap();
+        u.fire_trigger = true;
+        u.steering_wheel_angle_rad = 0.3;
+        v.advance_to(0.25, &u).unwrap();
+        for at_trim in [false, true] {
+            let w = if at_trim {
+                Vehicle::new(VehicleParams::default(), &Inputs::default()).unwrap()
+            } else {
+                v.clone()
+            };
+            let su = StepInputs {
+                road_wheel_angle_rad: 0.01,
+                recoil_force_n: 1e5,
+                turret_bearing_rad: 1.0,
+                brake_torque_nm: [10.0; 4],
+            };
+            let mut moved = w.x;
+            moved[idx::X] += 1234.5;
+            moved[idx::Y] -= 678.9;
+            let bits = |s: &State| s.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            let d0 = w.straight_running_derivative(&w.x, &su);
+            let d1 = w.straight_running_derivative(&moved, &su);
+            assert_eq!(bits(&d0), bits(&d1), "derivative (at trim: {at_trim})");
+            let sc = Fast::sin_cos(0.01);
+            let t0 = kernels::tyres::run::<Fast>(w.derived.use_avx2, &w, &w.x, sc, None);
+            let t1 = kernels::tyres::run::<Fast>(w.derived.use_avx2, &w, &moved, sc, None);
+            assert_eq!(format!("{t0:?}"), format!("{t1:?}"), "tyres");
+            let s0 = w.derived.stability_with::<Fast>(&w.params, &w.x, &w.ground);
+            let s1 = w
+                .derived
+                .stability_with::<Fast>(&w.params, &moved, &w.ground);
+            assert_eq!(format!("{s0:?}"), format!("{s1:?}"), "stability");
         }
     }
 }
