@@ -1,5 +1,6 @@
 //! Criterion benchmarks of the native model (issue 2's performance figures):
-//! one 1 ms step in straight running and in the firing transient, and the
+//! one 1 ms step in straight running (computed, and repeated at the trim)
+//! and in the firing transient, and the
 //! paper's whole 5 s firing case; the recoil step also with the SSE2
 //! baseline (`Evaluation::FastBaseline`) and the reference evaluation
 //! (`Evaluation::Reference`), for the speed-ups under one load.
@@ -58,7 +59,21 @@ fn bench_one_step(c: &mut Criterion, name: &str, vehicle: Vehicle, inputs: Input
 
 fn one_step(c: &mut Criterion) {
     let speed_m_s = 60.0 / 3.6;
+    // From the trim, every straight-running step repeats the last one
+    // without evaluating the model (sim.skip_rest_steps): measured as is,
+    // and with the repeat off for the cost of a computed step there.
     let (mut v, u) = cruise_at(speed_m_s, 0.0, Evaluation::Fast);
+    v.advance_to(1.0, &u).expect("cruise");
+    assert!(
+        v.repeats_next_step(),
+        "straight running from the trim is at rest"
+    );
+    bench_one_step(c, "step_1ms/straight_60kmh_repeated", v, u);
+    let mut params = VehicleParams::default();
+    params.sim.initial_speed_m_s = speed_m_s;
+    params.sim.skip_rest_steps = false;
+    params.gun.ammunition = Ammunition::KWK42_75MM;
+    let mut v = Vehicle::new(params, &u).expect("default parameters are valid");
     v.advance_to(1.0, &u).expect("cruise");
     bench_one_step(c, "step_1ms/straight_60kmh", v, u);
 

@@ -1,9 +1,12 @@
 //! Assembly of the subsystems into the 17-DOF vehicle, its state vector and
 //! the fixed-step integration, split by concern:
 //!
-//! * this file: [`Vehicle`], its construction at static equilibrium and its
-//!   accessors, and [`VehicleConfig`], the checked parameters and their
-//!   derived constants that vehicles (and FMU states) share;
+//! * this file: [`Vehicle`], its construction (the static start, then the
+//!   straight-running trim of `trim.rs`) and its accessors, and
+//!   [`VehicleConfig`], the checked parameters and their derived constants
+//!   that vehicles (and FMU states) share;
+//! * `trim.rs`: the straight-running trim, and the rounding residual there
+//!   that the derivative subtracts;
 //! * `params.rs`: [`VehicleParams`], [`SimParams`] and the registry of every
 //!   parameter ([`ModelParam`]);
 //! * `derivative.rs`: the derivative as a short sequence in the paper's
@@ -184,8 +187,11 @@ impl VehicleConfig {
 }
 
 impl Vehicle {
-    /// A vehicle at static equilibrium, running straight at the initial speed,
-    /// its turret already laid on the commanded bearing of `inputs`.
+    /// A vehicle running straight at the initial speed at its trim (the
+    /// derivative zero with the held drive torque, on the ground of
+    /// `inputs`) or, where the inputs admit none, at the static start
+    /// ([`Vehicle::start_trim`] says which), its turret already laid on
+    /// the commanded bearing of `inputs`.
     pub fn new(params: VehicleParams, inputs: &Inputs) -> Result<Self, ParamError> {
         Ok(VehicleConfig::new(params)?.start(inputs))
     }
