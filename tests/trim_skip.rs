@@ -137,3 +137,23 @@ fn a_restored_state_gives_the_same_bits_computing_its_first_step() {
         }
     }
 }
+
+#[test]
+fn hands_off_steering_at_the_trim_is_at_rest_too() {
+    // With the hand torque as the driver's input (hands off, zero torque)
+    // the steering rests at the trim as it does holding the angle: the
+    // front tyres' aligning and kingpin moments are exactly zero there.
+    for hands_off in [0.0, 1.0] {
+        let mut p = params(true);
+        p.steering.hands_off = hands_off;
+        let mut off = p.clone();
+        off.sim.skip_rest_steps = false;
+        let u = Inputs::default();
+        let mut a = Vehicle::new(p, &u).unwrap();
+        let mut b = Vehicle::new(off, &u).unwrap();
+        a.advance_to(0.3, &u).unwrap();
+        b.advance_to(0.3, &u).unwrap();
+        assert!(a.repeats_next_step(), "hands_off = {hands_off}");
+        assert_eq!(bits(&a), bits(&b));
+    }
+}
