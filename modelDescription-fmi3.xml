@@ -357,26 +357,26 @@
     <InitialUnknown valueReference="105" dependencies="200"/>
     <InitialUnknown valueReference="106" dependencies=""/>
     <InitialUnknown valueReference="107" dependencies=""/>
-    <InitialUnknown valueReference="108" dependencies=""/>
+    <InitialUnknown valueReference="108" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 210 211 212 213 214 215 216 217 218 221 224 225 226 227 228 229 230 231 232 233 321 322 324"/>
     <InitialUnknown valueReference="109" dependencies="4"/>
     <InitialUnknown valueReference="110" dependencies="3"/>
     <InitialUnknown valueReference="111" dependencies=""/>
-    <InitialUnknown valueReference="112" dependencies="207 208 214 215"/>
-    <InitialUnknown valueReference="116" dependencies="207 208 214 215"/>
+    <InitialUnknown valueReference="112" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 200 207 208 210 211 213 214 215 216 217 218 221 226 228 229 230 231 233 322 324 206 227 321"/>
+    <InitialUnknown valueReference="116" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 200 207 208 210 211 213 214 215 216 217 218 221 226 228 229 230 231 233 322 324"/>
     <InitialUnknown valueReference="117" dependencies=""/>
-    <InitialUnknown valueReference="118" dependencies="4 200 206 207 208 214 215 228 229 230 231 233 234 320 321 322 323 324"/>
+    <InitialUnknown valueReference="118" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 211 213 214 215 216 217 218 221 226 228 229 230 231 232 233 234 320 321 322 323 324"/>
     <InitialUnknown valueReference="119" dependencies=""/>
-    <InitialUnknown valueReference="120" dependencies="200 207 208 213 228 229 230 231 232"/>
-    <InitialUnknown valueReference="121" dependencies=""/>
-    <InitialUnknown valueReference="122" dependencies="200 213"/>
+    <InitialUnknown valueReference="120" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 213 214 215 217 218 221 228 229 230 231 232 233 321 322 324"/>
+    <InitialUnknown valueReference="121" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 210 211 212 213 214 215 216 217 218 221 224 225 226 227 228 229 230 231 232 233 321 322 324"/>
+    <InitialUnknown valueReference="122" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 213 214 215 217 218 221 228 229 230 231 232 233 321 322"/>
     <InitialUnknown valueReference="126" dependencies="4 200"/>
-    <InitialUnknown valueReference="130" dependencies="4 200"/>
+    <InitialUnknown valueReference="130" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 213 214 215 217 218 221 228 229 230 231 232 233 321 322"/>
     <InitialUnknown valueReference="134" dependencies=""/>
     <InitialUnknown valueReference="135" dependencies=""/>
     <InitialUnknown valueReference="136" dependencies=""/>
     <InitialUnknown valueReference="137" dependencies=""/>
     <InitialUnknown valueReference="138" dependencies=""/>
-    <InitialUnknown valueReference="139" dependencies="207 208 214 215"/>
+    <InitialUnknown valueReference="139" dependencies="1 4 5 10 11 12 13 14 15 16 17 18 19 20 21 200 206 207 208 210 211 213 214 215 216 217 218 221 226 227 228 229 230 231 233 321 322 324"/>
     <InitialUnknown valueReference="140" dependencies=""/>
     <InitialUnknown valueReference="141" dependencies=""/>
     <InitialUnknown valueReference="180" dependencies=""/>
@@ -388,13 +388,13 @@
     <InitialUnknown valueReference="146" dependencies=""/>
     <InitialUnknown valueReference="147" dependencies="207 208 214 215 216"/>
     <InitialUnknown valueReference="160" dependencies="3"/>
-    <InitialUnknown valueReference="161" dependencies=""/>
+    <InitialUnknown valueReference="161" dependencies="1 3 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 210 211 212 213 214 215 216 217 218 221 224 225 226 227 228 229 230 231 232 233 321 322 324"/>
     <InitialUnknown valueReference="162" dependencies=""/>
     <InitialUnknown valueReference="163" dependencies=""/>
-    <InitialUnknown valueReference="164" dependencies=""/>
-    <InitialUnknown valueReference="165" dependencies=""/>
-    <InitialUnknown valueReference="166" dependencies="3 220 340"/>
+    <InitialUnknown valueReference="164" dependencies="3"/>
+    <InitialUnknown valueReference="165" dependencies="1 3 4 5 10 11 12 13 14 15 16 17 18 19 20 21 22 23 200 206 207 208 210 211 212 213 214 215 216 217 218 221 224 225 226 227 228 229 230 231 232 233 321 322 324"/>
+    <InitialUnknown valueReference="166" dependencies="1 3 4 5 10 11 12 13 14 15 16 17 18 19 20 21 200 207 208 211 213 214 215 216 217 218 220 221 222 224 225 226 228 229 230 231 233 322 324 340"/>
     <InitialUnknown valueReference="167" dependencies="3 340"/>
-    <InitialUnknown valueReference="168" dependencies="222"/>
+    <InitialUnknown valueReference="168" dependencies="1 3 4 5 10 11 12 13 14 15 16 17 18 19 20 21 200 207 214 215 217 218 220 221 222 228 229 230"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -964,38 +964,38 @@
       <Unknown index="30" dependencies="84"/>
       <Unknown index="31" dependencies=""/>
       <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
+      <Unknown index="33" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 95 96 97 98 99 100 101 102 103 106 109 110 111 112 113 114 115 116 117 118 122 123 125"/>
       <Unknown index="34" dependencies="6"/>
       <Unknown index="35" dependencies="4"/>
       <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="92 93 99 100"/>
-      <Unknown index="38" dependencies="92 93 99 100"/>
-      <Unknown index="39" dependencies="92 93 99 100"/>
-      <Unknown index="40" dependencies="92 93 99 100"/>
-      <Unknown index="41" dependencies="92 93 99 100"/>
+      <Unknown index="37" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 92 93 95 96 98 99 100 101 102 103 106 111 113 114 115 116 118 123 125"/>
+      <Unknown index="38" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 92 93 95 96 98 99 100 101 102 103 106 111 113 114 115 116 118 123 125"/>
+      <Unknown index="39" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 91 92 93 95 96 98 99 100 101 102 103 106 111 112 113 114 115 116 118 122 123 125"/>
+      <Unknown index="40" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 91 92 93 95 96 98 99 100 101 102 103 106 111 112 113 114 115 116 118 122 123 125"/>
+      <Unknown index="41" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 92 93 95 96 98 99 100 101 102 103 106 111 113 114 115 116 118 123 125"/>
       <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies="6 84 91 92 93 99 100 113 114 115 116 118 119 121 122 123 124 125"/>
+      <Unknown index="43" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 96 98 99 100 101 102 103 106 111 113 114 115 116 117 118 119 121 122 123 124 125"/>
       <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="84 92 93 98 113 114 115 116 117"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies="84 98"/>
-      <Unknown index="48" dependencies="84 98"/>
-      <Unknown index="49" dependencies="84 98"/>
-      <Unknown index="50" dependencies="84 98"/>
+      <Unknown index="45" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 98 99 100 102 103 106 113 114 115 116 117 118 122 123 125"/>
+      <Unknown index="46" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 95 96 97 98 99 100 101 102 103 106 109 110 111 112 113 114 115 116 117 118 122 123 125"/>
+      <Unknown index="47" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 98 99 100 102 103 106 113 114 115 116 117 118 122 123"/>
+      <Unknown index="48" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 98 99 100 102 103 106 113 114 115 116 117 118 122 123"/>
+      <Unknown index="49" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 84 91 92 93 98 99 100 102 103 106 113 114 115 117 118 122 123"/>
+      <Unknown index="50" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 84 91 92 93 98 99 100 102 103 106 113 114 115 117 118 122 123"/>
       <Unknown index="51" dependencies="6 84"/>
       <Unknown index="52" dependencies="6 84"/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies="6 84"/>
-      <Unknown index="56" dependencies="6 84"/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
+      <Unknown index="55" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 98 99 100 102 103 106 113 114 115 116 117 118 122 123"/>
+      <Unknown index="56" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 98 99 100 102 103 106 113 114 115 116 117 118 122 123"/>
+      <Unknown index="57" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 84 91 92 93 98 99 100 102 103 106 113 114 115 117 118 122 123"/>
+      <Unknown index="58" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 24 84 91 92 93 98 99 100 102 103 106 113 114 115 117 118 122 123"/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="92 93 99 100"/>
+      <Unknown index="64" dependencies="2 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 91 92 93 95 96 98 99 100 101 102 103 106 111 112 113 114 115 116 118 122 123 125"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
@@ -1007,14 +1007,14 @@
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies="92 93 99 100 101"/>
       <Unknown index="75" dependencies="4"/>
-      <Unknown index="76" dependencies=""/>
+      <Unknown index="76" dependencies="2 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 95 96 97 98 99 100 101 102 103 106 109 110 111 112 113 114 115 116 117 118 122 123 125"/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies="4 105 134"/>
+      <Unknown index="79" dependencies="4"/>
+      <Unknown index="80" dependencies="2 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 84 91 92 93 95 96 97 98 99 100 101 102 103 106 109 110 111 112 113 114 115 116 117 118 122 123 125"/>
+      <Unknown index="81" dependencies="2 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 92 93 96 98 99 100 101 102 103 105 106 107 109 110 111 113 114 115 116 118 123 125 134"/>
       <Unknown index="82" dependencies="4 134"/>
-      <Unknown index="83" dependencies="107"/>
+      <Unknown index="83" dependencies="2 4 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 84 92 99 100 102 103 105 106 107 113 114 115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
