@@ -333,7 +333,7 @@ impl Vehicle {
         let speed_error = p.sim.initial_speed_m_s - vx;
         let (drive, saturated) = drive_torque_nm(
             &p.powertrain,
-            self.derived.cruise_torque_nm,
+            self.cruise_torque_nm,
             speed_error,
             x[idx::SPEED_INTEGRAL],
             vx,
@@ -521,5 +521,8 @@ impl Vehicle {
         for (i, acc) in spin.into_iter().enumerate() {
             dx[idx::OMEGA + i] = acc;
         }
+        // Less the rounding residual at the trim (zero at a static start;
+        // x - 0.0 is x to the bit): trim.rs.
+        *dx -= self.trim_residual;
     }
 }
