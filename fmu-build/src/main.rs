@@ -10,6 +10,9 @@
 //! ./run-tests does). Every binary is checked as in step 2 below, for its
 //! own format: an aarch64 ELF against the same glibc 2.17 baseline, the
 //! Windows DLL for its exports and for importing Windows' own DLLs only.
+//! The Linux x86-64 build runs at the same time as the cross builds (which
+//! follow one another in `target/cross/`): each is mostly one compiler
+//! process, so two cores finish them in the time of the longer lane.
 //!
 //! 1. builds the release library for the glibc 2.17 baseline:
 //!    `cargo zigbuild --release --lib -p armoured_vehicle --target
@@ -225,6 +228,35 @@ fn build(root: &Path, target: &Path, platform: &Platform, native: bool) -> Resul
     Ok(())
 }
 
+/// Builds every platform's library: the host build (in the target
+/// directory) and the cross builds (one after another: they share
+/// `target/cross/`) at the same time, as two lanes of one-core compiler
+/// work (`codegen-units = 1`), so a second core does not sit idle.
+/// The first error in platform order is returned after both lanes end.
+fn build_all(
+    root: &Path,
+    target: &Path,
+    platforms: &[Platform],
+    native: bool,
+) -> Result<(), String> {
+    let (host, cross): (Vec<&Platform>, Vec<&Platform>) = platforms
+        .iter()
+        .partition(|p| p.toolchain == Toolchain::Host);
+    let lane = |lane: Vec<&Platform>| -> Result<(), String> {
+        lane.into_iter()
+            .try_for_each(|p| build(root, target, p, native))
+    };
+    let (host_result, cross_result) = std::thread::scope(|s| {
+        let cross_lane = s.spawn(|| lane(cross));
+        let host_result = lane(host);
+        let cross_result = cross_lane
+            .join()
+            .unwrap_or_else(|_| Err("the cross builds' thread panicked".to_string()));
+        (host_result, cross_result)
+    });
+    host_result.and(cross_result)
+}
+
 /// Reads and checks one platform's library; prints what it found.
 fn checked_library(target: &Path, platform: &Platform, native: bool) -> Result<Vec<u8>, ExitCode> {
     let path = library_path(target, platform, native);
@@ -327,12 +359,12 @@ fn main() -> ExitCode {
     };
 
     let mut libs = Vec::new();
-    for p in &platforms {
-        if build_libs {
-            if let Err(e) = build(&root, &target, p, native) {
-                return fail(e);
-            }
+    if build_libs {
+        if let Err(e) = build_all(&root, &target, &platforms, native) {
+            return fail(e);
         }
+    }
+    for p in &platforms {
         match checked_library(&target, p, native) {
             Ok(lib) => libs.push((*p, lib)),
             Err(code) => return code,
