@@ -6,8 +6,8 @@ or $ARMOURED_VEHICLE_FMU3. It is built by `cargo run --release -p fmu-build`
 (./run-tests does that first). A missing FMU is an error, never a skip.
 
 Parallel safety: ./run-tests runs this suite with two pytest-xdist workers
-(`pytest -n 2`, two processes that share the checkout, the target directory
-and the machine). Every test must pass in either worker, in any order,
+(`pytest -n 2 --dist loadscope`, two processes that share the checkout, the
+target directory and the machine; a module's tests run in one of them). Every test must pass in either worker, in any order,
 beside any other test. The rules:
 
 1. Write only below `tmp_path` / `tmp_path_factory` (unique per worker and
@@ -19,10 +19,14 @@ beside any other test. The rules:
 3. Servers bind port 0 on 127.0.0.1 (the system picks a free port; read it
    back from the socket); Dask clusters get `scheduler_port=0` (the
    LocalCluster default) and `dashboard_address=":0"`. No fixed port.
-4. A fixture that builds with cargo (test_panic_guard.py, `native()` here)
-   names its own `--target-dir` under target/ or uses the default one:
-   cargo's lock on a target directory makes a second worker wait for the
-   first build and then reuse it, so a build happens once.
+4. The examples and fmu-build are run through `cargo_binaries.binary()` /
+   `cargo_binaries.run()` (cargo_binaries.py): ./run-tests builds them
+   before pytest, so no test waits for cargo's lock on target/release
+   while other steps compile; outside run-tests they are built on first
+   use. A fixture that must build with cargo itself (test_panic_guard.py)
+   names its own `--target-dir` under target/: cargo's lock on a target
+   directory makes a second worker wait for the first build and then
+   reuse it, so a build happens once.
 5. Session fixtures run once per worker, not once per run: they must not
    assume they are alone (rules 1-4 apply to them too).
 6. Environment variables through `monkeypatch` only; no test relies on
@@ -36,8 +40,6 @@ beside any other test. The rules:
 import io
 import os
 import re
-import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -49,6 +51,8 @@ sys.path.insert(0, str(ROOT / "scripts"))
 sys.path.insert(0, str(ROOT))
 
 from avfmu import default_fmu_path  # noqa: E402
+
+import cargo_binaries  # noqa: E402  (the examples and fmu-build, built once by ./run-tests)
 
 
 def fmu_path() -> Path:
@@ -195,8 +199,7 @@ def native(*args):
     """The native model (examples/firing_case.rs) as a structured array."""
     key = tuple(args)
     if key not in _native_cache:
-        cargo = os.environ.get("CARGO") or shutil.which("cargo") or "cargo"
-        out = subprocess.run([cargo, "run", "--quiet", "--release", "--example", "firing_case", "--", *map(str, args)],
-                             cwd=ROOT, check=True, capture_output=True, text=True).stdout
-        _native_cache[key] = np.genfromtxt(io.StringIO(out), delimiter=",", names=True)
+        p = cargo_binaries.run("firing_case", *args)
+        assert p.returncode == 0, f"firing_case {' '.join(map(str, args))} failed:\n{p.stderr}"
+        _native_cache[key] = np.genfromtxt(io.StringIO(p.stdout), delimiter=",", names=True)
     return _native_cache[key]

@@ -6,10 +6,10 @@ import os
 import re
 import subprocess
 import zipfile
-from pathlib import Path
 
 import pytest
 
+import cargo_binaries
 from conftest import ROOT, table_constants
 
 
@@ -131,18 +131,15 @@ def test_rebuilding_gives_identical_bytes(fmu, tmp_path):
     pytest worker is reading (conftest.py, rule 2)."""
     before = fmu.read_bytes()
     before3 = fmu.with_name("ArmouredVehicle-fmi3.fmu").read_bytes()
-    target = Path(os.environ.get("CARGO_TARGET_DIR") or ROOT / "target")
-    target = target if target.is_absolute() else ROOT / target
-    cargo = os.environ.get("CARGO", "cargo")
-    subprocess.run([cargo, "build", "--quiet", "--release", "-p", "fmu-build"],
-                   cwd=ROOT, check=True, capture_output=True)
+    target = cargo_binaries.target_dir()
+    fmu_build = cargo_binaries.binary("fmu-build")
     own = tmp_path / "target"
     own.mkdir()
     for libraries in ("x86_64-unknown-linux-gnu", "cross"):
         if (target / libraries).is_dir():
             (own / libraries).symlink_to(target / libraries)
     args = ["--no-build"] + (["--all-platforms"] if all_platforms(fmu) else [])
-    subprocess.run([str(target / "release" / "fmu-build"), *args], cwd=ROOT, check=True,
+    subprocess.run([str(fmu_build), *args], cwd=ROOT, check=True,
                    capture_output=True, env={**os.environ, "CARGO_TARGET_DIR": str(own)})
     assert (own / "fmu" / "ArmouredVehicle.fmu").read_bytes() == before
     assert (own / "fmu" / "ArmouredVehicle-fmi3.fmu").read_bytes() == before3

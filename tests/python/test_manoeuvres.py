@@ -18,6 +18,7 @@ import sys
 import numpy as np
 import pytest
 
+import cargo_binaries
 from conftest import ROOT
 
 G = 9.80665
@@ -35,9 +36,7 @@ def inst(fmu):
 
 def axle_stiffness():
     """{name: value} printed by examples/axle_stiffness (the model's tyre at static load)."""
-    cargo = os.environ.get("CARGO", "cargo")
-    out = subprocess.run([cargo, "run", "--quiet", "--release", "--example", "axle_stiffness"], cwd=ROOT,
-                         capture_output=True, text=True, timeout=900)
+    out = cargo_binaries.run("axle_stiffness", timeout=900)
     assert out.returncode == 0, out.stderr
     return {k: float(v) for k, v in (line.split() for line in out.stdout.splitlines() if line.strip())}
 

@@ -8,7 +8,6 @@ full precision), built and run with cargo. A missing FMU fails, never skips.
 
 import csv
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -18,6 +17,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
+import cargo_binaries  # noqa: E402
 from avfmu.variables import ModelVariables  # noqa: E402
 from study import report  # noqa: E402
 from study.cli import EXIT_ENDED_EARLY, EXIT_FMU, EXIT_SCENARIO, EXIT_USAGE, builtin_scenarios  # noqa: E402
@@ -55,9 +55,7 @@ def table(all_rows):
 
 @pytest.fixture(scope="module")
 def native_table():
-    cargo = os.environ.get("CARGO") or shutil.which("cargo") or "cargo"
-    p = subprocess.run([cargo, "run", "--quiet", "--release", "--example", "paper_cases", "--", "--csv"],
-                       cwd=ROOT, capture_output=True, text=True)
+    p = cargo_binaries.run("paper_cases", "--csv")
     assert p.returncode == 0, f"paper_cases --csv failed:\n{p.stderr}"
     return list(csv.DictReader(p.stdout.splitlines()))
 
