@@ -89,7 +89,22 @@ def _printed(cmd: str) -> str:
     argv = shlex.split(cmd)
     if argv[0] == "python":
         argv[0] = sys.executable
-    return _run(argv)
+    return _run(_without_cargo(argv))
+
+
+def _without_cargo(argv: list[str]) -> list[str]:
+    """`cargo run --release --example NAME -- ARGS` as the built example
+    itself (tests/python/cargo_binaries.py: under ./run-tests it exists and a
+    cargo call would wait for the lock of the other steps' builds), any
+    other command as it is."""
+    head = [a for a in argv[:argv.index("--")] if a != "--quiet"] if "--" in argv else \
+        [a for a in argv if a != "--quiet"]
+    if len(head) != 5 or head[:4] != ["cargo", "run", "--release", "--example"]:
+        return argv
+    sys.path.insert(0, str(ROOT / "tests" / "python"))
+    import cargo_binaries
+    rest = argv[argv.index("--") + 1:] if "--" in argv else []
+    return [str(cargo_binaries.binary(head[4]))] + rest
 
 
 def run_printed(cmd: str, first: str | None, last: str | None) -> str:

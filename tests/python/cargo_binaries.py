@@ -30,8 +30,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 
-#: the examples the tests run (examples/<name>.rs)
-EXAMPLES = ("axle_stiffness", "firing_case", "paper_cases")
+#: the examples the tests run (examples/<name>.rs), test_docs.py's printed
+#: regions among them (scripts/readme_figures.py runs a region's
+#: `cargo run --release --example NAME` through `binary(NAME)`)
+EXAMPLES = ("axle_stiffness", "firing_case", "paper_cases",
+            "gun_aim", "ride_figures", "tyre_load", "yaw_decomposition")
 #: the binaries of the workspace's other packages the tests run: {name: package}
 BINS = {"fmu-build": "fmu-build"}
 #: set by ./run-tests: every binary is built already, cargo is not called
