@@ -1,7 +1,7 @@
 //! The fast evaluation (polynomial kernels, tabulated peak slips) against
 //! the reference evaluation (libm, Newton at every tyre call) on the
 //! paper's eight firing cases: issue 12 allows at most 1e-6 relative; the
-//! bound asserted here is 1e-10 (9.8e-13 measured with the coupled
+//! bound asserted here is 1e-10 (8.0e-13 measured with the coupled
 //! three-stage RK2 + ROS2 default, a slip ratio through a wheel's
 //! touchdown; 3.2e-11 with the split scheme, 1.7e-10 with the coupled RK4,
 //! whose touchdowns carry the two evaluations' last-bit differences
