@@ -40,7 +40,7 @@ const MAX_UNKNOWNS: usize = 19;
 /// Newton's (chord) iterations before the trim gives up.
 pub const MAX_TRIM_ITERATIONS: usize = 24;
 /// The largest component of the derivative at the trim, each divided by its
-/// scale ([`residual_scale`]), that counts as zero: rounding in the forces
+/// scale (`residual_scale`), that counts as zero: rounding in the forces
 /// (1e5 N to 1e-16) is some 1e-15 of them.
 pub const TRIM_TOLERANCE: f64 = 1e-12;
 
