@@ -9,6 +9,9 @@ use armoured_vehicle::model::vehicle::{idx, SERIAL_STATE_LEN};
 use armoured_vehicle::model::{Inputs, Integrator, Vehicle, VehicleParams, GRAVITY_M_S2};
 use armoured_vehicle::study::{paper_cases, DURATION_S, FIRE_TIME_S};
 
+mod common;
+use common::errors_of_peak;
+
 /// A vehicle symmetric fore and aft (the centre of gravity mid-wheelbase:
 /// the four springs carry equal loads) standing still.
 fn symmetric_params() -> VehicleParams {
@@ -158,18 +161,6 @@ fn series(case: usize, integrator: Integrator, step_s: f64) -> Vec<[f64; 3]> {
         .collect()
 }
 
-fn errors(a: &[[f64; 3]], reference: &[[f64; 3]]) -> [f64; 3] {
-    std::array::from_fn(|j| {
-        let peak = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
-        let err = a
-            .iter()
-            .zip(reference)
-            .map(|(x, r)| (x[j] - r[j]).abs())
-            .fold(0.0, f64::max);
-        err / peak
-    })
-}
-
 #[test]
 fn a_paper_broadside_with_wheel_lift_converges_at_second_order() {
     // The paper's case 1 (its wheels of one side lift and land again):
@@ -179,14 +170,14 @@ fn a_paper_broadside_with_wheel_lift_converges_at_second_order() {
     // and 3.7 (yaw, lateral, roll): above 3, where first order gives 2.
     let case = 1;
     let reference = series(case, Integrator::CoupledRk4, 1e-3 / 32.0);
-    let coarse = errors(&series(case, Integrator::CoupledWideRk2, 1e-3), &reference);
-    let fine = errors(&series(case, Integrator::CoupledWideRk2, 5e-4), &reference);
+    let coarse = errors_of_peak(&series(case, Integrator::CoupledWideRk2, 1e-3), &reference);
+    let fine = errors_of_peak(&series(case, Integrator::CoupledWideRk2, 5e-4), &reference);
     // The reference's own error: the same step, another method (the
     // default's steering takes ROS2's lower gamma, the RK4 reference the
     // upper: their difference at 1/32 ms, ~1e-7 of peak, is mostly the
     // reference's own steering error, which 5 % of the fine error leaves
     // out of the ratios below).
-    let check = errors(
+    let check = errors_of_peak(
         &series(case, Integrator::CoupledWideRk2, 1e-3 / 32.0),
         &reference,
     );

@@ -21,9 +21,12 @@ use armoured_vehicle::model::steering::SteeringJacobian;
 use armoured_vehicle::model::vehicle::Evaluation;
 use armoured_vehicle::model::Integrator;
 use armoured_vehicle::model::{Inputs, Outputs, Vehicle, VehicleParams};
+
+mod common;
 use armoured_vehicle::study::{
     paper_cases, run_case, FiringCase, DURATION_S, FIRE_TIME_S, SAMPLE_STEP_S,
 };
+use common::errors_of_peak;
 
 const BOUND: f64 = 1e-10;
 
@@ -290,20 +293,6 @@ fn step_steer(adjust: impl Fn(&mut VehicleParams)) -> Vec<[f64; 3]> {
             [o.yaw_rate_rad_s, o.lateral_displacement_m, o.roll_angle_rad]
         })
         .collect()
-}
-
-/// The largest error of each signal against `reference`, as a fraction of
-/// the reference's peak.
-fn errors_of_peak(a: &[[f64; 3]], reference: &[[f64; 3]]) -> [f64; 3] {
-    std::array::from_fn(|j| {
-        let peak = reference.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
-        let err = a
-            .iter()
-            .zip(reference)
-            .map(|(x, r)| (x[j] - r[j]).abs())
-            .fold(0.0, f64::max);
-        err / peak
-    })
 }
 
 #[test]
