@@ -122,12 +122,7 @@ impl Vehicle {
                 // unsplit step samples it (not at the substeps' ends).
                 self.time_s = before.time_s + dt_s;
                 self.summary = before.summary;
-                self.summary.update(
-                    &self.x,
-                    &self.tyres_now.wheels.normal_load_n,
-                    self.time_s,
-                    dt_s,
-                );
+                self.sample_summary(dt_s);
                 Ok(())
             }
             Err(e) => {

@@ -190,13 +190,21 @@ impl Vehicle {
         self.x[idx::Y] += rest.increment_y_m;
         self.time_s += dt_s;
         self.last_recoil_force_n = 0.0;
+        self.sample_summary(dt_s);
+        true
+    }
+
+    /// The running summary sampled at the vehicle's state at the end of a
+    /// step of `dt_s` (the tyres of that state carry its normal loads): once
+    /// per step, whether it was computed, split at touchdowns or repeated.
+    #[inline(always)]
+    pub(super) fn sample_summary(&mut self, dt_s: f64) {
         self.summary.update(
             &self.x,
             &self.tyres_now.wheels.normal_load_n,
             self.time_s,
             dt_s,
         );
-        true
     }
 
     /// The front tyres' moments about the steering axes, N m: their
@@ -507,12 +515,7 @@ impl Vehicle {
         let angle_bits = u.road_wheel_angle_rad.to_bits();
         kernels::tyres_at_state::run::<M>(self.derived.use_avx2, self, sc, angle_bits, after);
         // The tyres just evaluated at the new state carry its normal loads.
-        self.summary.update(
-            &self.x,
-            &self.tyres_now.wheels.normal_load_n,
-            self.time_s,
-            dt_s,
-        );
+        self.sample_summary(dt_s);
         Ok(())
     }
 }
